@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK package config needs it (MPI::MPI_C).
+project(HomingLab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HOMINGLAB_WERROR "Treat warnings as errors" OFF)
+option(HOMINGLAB_BUILD_GUI "Build the Qt6/VTK workbench" ON)
+option(HOMINGLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HOMINGLAB_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HomingLab)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+if(HOMINGLAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+enable_testing()
+
+set(HOMINGLAB_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hominglab/version.h @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(app/cli)
+if(HOMINGLAB_BUILD_GUI)
+  add_subdirectory(widgets)
+  add_subdirectory(app/gui)
+endif()
+add_subdirectory(tests)

@@ -1,0 +1,34 @@
+#pragma once
+// The command table of hominglab-cli. Commands live in a library so tests call them
+// directly; main() only wires signals and streams.
+//
+//   std::ostringstream out, err;
+//   int rc = hl::cli::run({"hominglab-cli", "info", "datasets/lab-stereo"}, out, err);
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "jobs/progress.h"
+
+namespace hl::cli {
+
+// Exit codes (README): 0 ok, 1 runtime error, 2 usage or bad input, 130 interrupted.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRuntime = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;
+
+struct Io {
+  std::ostream& out;
+  std::ostream& err;
+  const CancelFlag* cancel = nullptr;  // set by SIGINT in the executable
+};
+
+int run(const std::vector<std::string>& args, Io io);
+
+// Subcommands (each parses its own options from the CLI11 app set up in run()).
+int runInfo(const std::vector<std::string>& args, Io io);
+int runSimulate(const std::vector<std::string>& args, Io io);
+
+}  // namespace hl::cli

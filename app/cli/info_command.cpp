@@ -1,0 +1,105 @@
+// hominglab-cli info DATASET: summary plus a full validation (every image decoded).
+#include <iomanip>
+#include <map>
+#include <ostream>
+
+#include "commands.h"
+#include "dataset/errors.h"
+#include "dataset/load.h"
+#include "geometry/angles.h"
+#include "parse.h"
+
+namespace hl::cli {
+
+namespace {
+
+std::string depthText(const ViewSpec& v) {
+  switch (v.depth.kind) {
+    case DepthEncoding::Kind::None: return "no depth";
+    case DepthEncoding::Kind::Depth16: return "depth16 (" + std::to_string(v.depth.scale) + " m/unit)";
+    case DepthEncoding::Kind::Disparity16: return "disparity16";
+  }
+  return "";
+}
+
+void printSummary(const Dataset& ds, std::ostream& o) {
+  o << "dataset   " << ds.name << "\n";
+  o << "folder    " << ds.root.string() << "\n";
+  o << "format    " << ds.format << " (version " << ds.format_version << ")\n";
+  if (!ds.description.empty()) o << "about     " << ds.description << "\n";
+  o << "views     " << ds.views.size() << "\n";
+  for (const auto& v : ds.views) {
+    const auto s = v.imageSize();
+    o << "  " << std::left << std::setw(10) << v.name << std::setw(13) << toString(v.kind) << s.width << " x "
+      << s.height << ", " << depthText(v);
+    if (v.kind == ViewKind::StereoStrip) o << ", " << v.strip.sub_images.size() << " sub-images";
+    if (v.kind == ViewKind::Panorama)
+      o << (v.panorama.elevation.defined() ? ", elevation model" : ", no elevation model");
+    o << "\n";
+  }
+  if (ds.grid)
+    o << "grid      " << ds.grid->nx << " x " << ds.grid->ny << " cells, spacing " << ds.grid->spacing.x() << " x "
+      << ds.grid->spacing.y() << " m, origin (" << ds.grid->origin.x() << ", " << ds.grid->origin.y() << ") m\n";
+  std::map<std::string, int> sets;
+  int gt = 0, imu = 0, compass = 0, sonar = 0;
+  for (const auto& s : ds.snapshots) {
+    ++sets[s.set.empty() ? "(none)" : s.set];
+    gt += s.ground_truth.has_value();
+    imu += s.imu.has_value();
+    compass += s.compass.has_value();
+    sonar += s.sonar.has_value();
+  }
+  o << "snapshots " << ds.snapshots.size() << "\n";
+  for (const auto& name : ds.sets()) o << "  set " << std::left << std::setw(14) << name << sets[name] << "\n";
+  if (sets.count("(none)")) o << "  set " << std::left << std::setw(14) << "(none)" << sets["(none)"] << "\n";
+  const auto n = ds.snapshots.size();
+  o << "sensors   ground truth " << gt << "/" << n << ", IMU " << imu << "/" << n << ", compass " << compass << "/" << n
+    << ", sonar " << sonar << "/" << n << "\n";
+}
+
+}  // namespace
+
+int runInfo(const std::vector<std::string>& args, Io io) {
+  CLI::App app{
+      "Describe a dataset and validate it: every file is checked and every image decoded.\n"
+      "Exit 0 if valid, 2 if invalid (the reasons name file, line and field)."};
+  app.name(args.empty() ? "info" : args[0]);
+  std::string path, format = "auto";
+  bool quick = false;
+  app.add_option("DATASET", path, "dataset folder")->required();
+  app.add_option("--format", format, "force a format instead of detecting it")->capture_default_str();
+  app.add_flag("--quick", quick, "check files and headers only, do not decode every image");
+  if (auto rc = parseArgs(app, args, io)) return *rc;
+
+  Dataset ds;
+  try {
+    ds = loadDataset(path, format);
+  } catch (const DatasetError& e) {
+    io.err << "invalid: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    io.err << "error: " << e.what() << "\n";
+    return kExitRuntime;
+  }
+  printSummary(ds, io.out);
+  if (quick) {
+    io.out << "valid     files and headers checked (--quick: images not decoded)\n";
+    return kExitOk;
+  }
+  ValidationReport r;
+  try {
+    r = validateDataset(ds, JobContext(io.cancel, {}));
+  } catch (const Cancelled&) {
+    io.err << "interrupted\n";
+    return kExitInterrupted;
+  }
+  if (!r.ok()) {
+    io.out << "invalid   " << r.errors.size() << " problem(s):\n";
+    for (const auto& e : r.errors) io.out << "  " << e << "\n";
+    return kExitBadInput;
+  }
+  io.out << "valid     " << r.images_checked << " images decoded\n";
+  return kExitOk;
+}
+
+}  // namespace hl::cli

@@ -1,0 +1,51 @@
+#include "parse.h"
+
+#include "dataset/csv.h"
+
+namespace hl::cli {
+
+std::optional<int> parseArgs(CLI::App& app, const std::vector<std::string>& args, Io io) {
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::CallForHelp&) {
+    io.out << app.help();
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    io.err << app.get_name() << ": " << e.what() << "\n(run with --help for the options)\n";
+    return kExitBadInput;
+  }
+  return std::nullopt;
+}
+
+std::vector<double> parseNumbers(const std::string& text, const std::string& option, size_t min_count,
+                                 size_t max_count) {
+  std::vector<double> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto v = parseNumber(part);
+    if (!v) throw CLI::ValidationError(option, "'" + text + "' is not a comma-separated list of numbers");
+    out.push_back(*v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() < min_count || out.size() > max_count)
+    throw CLI::ValidationError(option, "'" + text + "' needs " + std::to_string(min_count) +
+                                           (min_count == max_count ? "" : " to " + std::to_string(max_count)) +
+                                           " numbers");
+  return out;
+}
+
+std::pair<int, int> parseSize(const std::string& text, const std::string& option) {
+  const size_t x = text.find('x');
+  const auto a = parseInteger(text.substr(0, x)),
+             b = x == std::string::npos ? std::nullopt : parseInteger(text.substr(x + 1));
+  if (!a || !b || *a < 1 || *b < 1 || *a > 16384 || *b > 16384)
+    throw CLI::ValidationError(option, "'" + text + "' is not a size like 320x240");
+  return {static_cast<int>(*a), static_cast<int>(*b)};
+}
+
+}  // namespace hl::cli

@@ -1,0 +1,25 @@
+#pragma once
+// CLI11 glue shared by the subcommands: parse argument vectors, print help and errors to
+// the command's streams, and map failures to exit codes.
+//
+//   CLI::App app{"describe a dataset"};  app.add_option(...);
+//   if (auto rc = parseArgs(app, args, io)) return *rc;   // help printed or usage error
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+
+namespace hl::cli {
+
+std::optional<int> parseArgs(CLI::App& app, const std::vector<std::string>& args, Io io);
+
+// "3x4" -> {3, 4}; "1.5,2" -> {1.5, 2}. Throw CLI::ValidationError with the option's name.
+std::pair<int, int> parseSize(const std::string& text, const std::string& option);
+std::vector<double> parseNumbers(const std::string& text, const std::string& option, size_t min_count,
+                                 size_t max_count);
+
+}  // namespace hl::cli

@@ -1,0 +1,48 @@
+# Helper functions: every library and test is added the same way, with explicit sources.
+
+function(hominglab_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                             -Wold-style-cast -Wconversion -Wno-sign-conversion)
+    if(HOMINGLAB_WERROR)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endif()
+endfunction()
+
+if(HOMINGLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# hominglab_add_library(NAME SOURCES a.cpp b.cpp DEPS target...)
+# Headers are included as "<module>/<file>.h" relative to core/ (or widgets/).
+function(hominglab_add_library name)
+  cmake_parse_arguments(ARG "" "INCLUDE_ROOT" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  if(NOT ARG_INCLUDE_ROOT)
+    set(ARG_INCLUDE_ROOT ${HOMINGLAB_SOURCE_ROOT}/core)
+  endif()
+  target_include_directories(${name} PUBLIC ${ARG_INCLUDE_ROOT} ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  hominglab_warnings(${name})
+endfunction()
+
+# hominglab_add_test(NAME SOURCES a_test.cpp DEPS target... [LABELS l...] [XVFB])
+# Each test runs in its own temporary folder (HOMINGLAB_TEST_TMP) and knows the source root.
+function(hominglab_add_test name)
+  cmake_parse_arguments(ARG "XVFB" "TIMEOUT" "SOURCES;DEPS;LABELS;ENV" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} hl_testing GTest::gtest GTest::gtest_main)
+  hominglab_warnings(${name})
+  set(cmd $<TARGET_FILE:${name}>)
+  if(ARG_XVFB)
+    set(cmd xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${name}>)
+  endif()
+  add_test(NAME ${name} COMMAND ${cmd})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
+    ENVIRONMENT "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT};${ARG_ENV}")
+endfunction()

@@ -1,0 +1,39 @@
+#pragma once
+// Opening datasets of any supported format, and decoding one snapshot's images.
+//
+//   hl::Dataset ds = hl::loadDataset("datasets/lab-stereo");     // auto-detects the format
+//   std::vector<hl::View> views = hl::loadViews(ds, ds.snapshots.front());
+//   hl::ValidationReport r = hl::validateDataset(ds);            // decodes every image
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dataset/dataset.h"
+#include "dataset/view.h"
+#include "jobs/progress.h"
+
+namespace hl {
+
+// Reads metadata and the snapshot table; checks that every referenced file exists inside
+// the dataset folder and that image headers agree with the view specs. Throws DatasetError.
+// `format` "" or "auto" detects; "native" forces the native reader.
+Dataset loadDataset(const std::filesystem::path& path, const std::string& format = "auto");
+
+// The format names loadDataset accepts (besides "auto").
+std::vector<std::string> datasetFormats();
+
+// Decodes the images of one snapshot (one View per dataset view). Throws DatasetError
+// naming the file when an image is corrupt, of the wrong size or type, or its depth is invalid.
+std::vector<View> loadViews(const Dataset& ds, const Snapshot& snap);
+
+struct ValidationReport {
+  std::vector<std::string> errors;  // each names file, line or field
+  int images_checked = 0;
+  bool ok() const { return errors.empty(); }
+};
+
+// Decodes every image of every snapshot; collects all problems instead of stopping at the first.
+ValidationReport validateDataset(const Dataset& ds, const JobContext& ctx = {});
+
+}  // namespace hl

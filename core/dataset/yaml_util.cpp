@@ -1,0 +1,90 @@
+#include "dataset/yaml_util.h"
+
+#include <charconv>
+
+#include "dataset/csv.h"
+#include "dataset/errors.h"
+
+namespace hl {
+
+YAML::Node YamlCtx::parse(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw DatasetError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
+  }
+}
+
+int YamlCtx::lineOf(const YAML::Node& n) const {
+  if (!n.IsDefined()) return 0;
+  const int l = n.Mark().line;
+  return l >= 0 ? l + 1 : 0;
+}
+
+void YamlCtx::fail(const YAML::Node& at, const std::string& field, const std::string& message) const {
+  throw DatasetError(file, lineOf(at), field, message);
+}
+
+YAML::Node YamlCtx::required(const YAML::Node& map, const std::string& key, const std::string& field) const {
+  if (!map.IsMap()) fail(map, field, "expected a mapping containing '" + key + "'");
+  YAML::Node n = map[key];
+  if (!n.IsDefined() || n.IsNull()) fail(map, field, "required field is missing");
+  return n;
+}
+
+double YamlCtx::number(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsScalar()) fail(n, field, "expected a number");
+  const auto v = parseNumber(n.Scalar());
+  if (!v) fail(n, field, "expected a finite number, got '" + n.Scalar() + "'");
+  return *v;
+}
+
+std::optional<double> YamlCtx::optionalNumber(const YAML::Node& map, const std::string& key,
+                                              const std::string& field) const {
+  if (!map.IsMap()) return std::nullopt;
+  YAML::Node n = map[key];
+  if (!n.IsDefined() || n.IsNull()) return std::nullopt;
+  return number(n, field);
+}
+
+int YamlCtx::integer(const YAML::Node& n, const std::string& field, int min, int max) const {
+  if (!n.IsScalar()) fail(n, field, "expected an integer");
+  const auto v = parseInteger(n.Scalar());
+  if (!v) fail(n, field, "expected an integer, got '" + n.Scalar() + "'");
+  if (*v < min || *v > max)
+    fail(n, field, "must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " + n.Scalar());
+  return static_cast<int>(*v);
+}
+
+std::string YamlCtx::text(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsScalar()) fail(n, field, "expected text");
+  return n.Scalar();
+}
+
+bool YamlCtx::boolean(const YAML::Node& n, const std::string& field) const {
+  const std::string s = text(n, field);
+  if (s == "true") return true;
+  if (s == "false") return false;
+  fail(n, field, "expected true or false, got '" + s + "'");
+}
+
+std::vector<double> YamlCtx::numbers(const YAML::Node& n, const std::string& field, size_t min_count,
+                                     size_t max_count) const {
+  if (!n.IsSequence()) fail(n, field, "expected a list of numbers");
+  if (n.size() < min_count || n.size() > max_count)
+    fail(n, field,
+         min_count == max_count ? "expected " + std::to_string(min_count) + " numbers, got " + std::to_string(n.size())
+                                : "expected " + std::to_string(min_count) + " to " + std::to_string(max_count) +
+                                      " numbers, got " + std::to_string(n.size()));
+  std::vector<double> out;
+  for (size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+std::string formatNumber(double v) {
+  char buf[64];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
+}
+
+}  // namespace hl

@@ -1,0 +1,35 @@
+#pragma once
+// yaml-cpp access with errors that name file, line and field.
+//
+//   hl::YamlCtx y{file};
+//   double s = y.number(node["scale_m"], "depth.scale_m");
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace hl {
+
+struct YamlCtx {
+  std::filesystem::path file;
+
+  YAML::Node parse(const std::string& text) const;  // throws DatasetError on syntax errors
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& message) const;
+  int lineOf(const YAML::Node& n) const;  // 1-based, 0 if unknown
+
+  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& field) const;
+  double number(const YAML::Node& n, const std::string& field) const;
+  std::optional<double> optionalNumber(const YAML::Node& map, const std::string& key, const std::string& field) const;
+  int integer(const YAML::Node& n, const std::string& field, int min, int max) const;
+  std::string text(const YAML::Node& n, const std::string& field) const;
+  bool boolean(const YAML::Node& n, const std::string& field) const;
+  std::vector<double> numbers(const YAML::Node& n, const std::string& field, size_t min_count, size_t max_count) const;
+};
+
+// Shortest text that reads back to the same double.
+std::string formatNumber(double v);
+
+}  // namespace hl

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# HomingLab developer entry point.
+#   ./dev.sh run    install what is missing, build, open the GUI on datasets/lab-stereo
+#                   (no display: run the batch evaluation of that dataset and print it)
+#   ./dev.sh test   install what is missing, build, run the whole test suite (ctest)
+#   ./dev.sh build  install what is missing and build only
+# Safe to run repeatedly: apt runs only when a package is missing.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  qt6-base-dev libqt6opengl6-dev libgl-dev
+  libopencv-dev libeigen3-dev libvtk9-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libsqlite3-dev libyaml-cpp-dev libcli11-dev
+  xvfb xauth libgl1-mesa-dri
+  clang libclang-rt-14-dev
+)
+
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "dev.sh: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+BUILD_DIR=${BUILD_DIR:-build}
+JOBS=${JOBS:-$(nproc)}
+
+build() {
+  local werror=OFF
+  [ "${CI:-}" = "true" ] && werror=ON
+  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=${BUILD_TYPE:-RelWithDebInfo} \
+    -DHOMINGLAB_WERROR=${HOMINGLAB_WERROR:-$werror} >/dev/null
+  cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+case "${1:-}" in
+  deps) install_missing ;;
+  build) install_missing; build ;;
+  *) echo "usage: ./dev.sh run|test|build" >&2; exit 2 ;;
+esac

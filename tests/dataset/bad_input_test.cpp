@@ -1,0 +1,220 @@
+// Every bad-input case of FORMATS.md that applies to the native format: each must give a
+// DatasetError naming the file and the line or field, never a crash or a partial load.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "dataset/errors.h"
+#include "dataset/load.h"
+#include "dataset_fixtures.h"
+#include "testing.h"
+
+namespace hl {
+namespace {
+
+namespace fs = std::filesystem;
+
+class BadInput : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test::writeSmallDataset(tmp_.path()); }
+
+  std::string csv() const { return test::readText(dir_ / "snapshots.csv"); }
+  std::string yaml() const { return test::readText(dir_ / "dataset.yaml"); }
+  void setCsv(const std::string& t) const { test::writeText(dir_ / "snapshots.csv", t); }
+  void setYaml(const std::string& t) const { test::writeText(dir_ / "dataset.yaml", t); }
+  // Replaces the first occurrence of `from` in snapshots.csv.
+  void editCsv(const std::string& from, const std::string& to) const {
+    std::string t = csv();
+    const auto at = t.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    setCsv(t.replace(at, from.size(), to));
+  }
+  void editYaml(const std::string& from, const std::string& to) const {
+    std::string t = yaml();
+    const auto at = t.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    setYaml(t.replace(at, from.size(), to));
+  }
+
+  // Loading (and, if that passes, full validation) must fail with a message containing all `parts`.
+  void expectError(const std::vector<std::string>& parts) const {
+    std::string message;
+    try {
+      const Dataset ds = loadDataset(dir_);
+      const ValidationReport r = validateDataset(ds);
+      ASSERT_FALSE(r.ok()) << "no error reported";
+      message = r.errors.front();
+    } catch (const DatasetError& e) {
+      message = e.what();
+    }
+    for (const auto& p : parts) EXPECT_NE(message.find(p), std::string::npos) << "'" << p << "' not in: " << message;
+  }
+
+  test::TempDir tmp_;
+  fs::path dir_;
+};
+
+TEST_F(BadInput, MissingTables) {
+  fs::remove(dir_ / "snapshots.csv");
+  expectError({"snapshots.csv", "does not exist"});
+  fs::remove(dir_ / "dataset.yaml");
+  EXPECT_THROW(loadDataset(dir_), DatasetError);  // not recognised as a dataset at all
+  EXPECT_THROW(loadDataset(dir_, "native"), DatasetError);
+  EXPECT_THROW(loadDataset(tmp_.path() / "nowhere"), DatasetError);
+}
+
+TEST_F(BadInput, MissingImageNamesRowAndField) {
+  fs::remove(dir_ / "s1_strip.png");
+  expectError({"snapshots.csv:3", "strip_image", "does not exist"});
+}
+
+TEST_F(BadInput, TruncatedPng) {
+  const auto p = dir_ / "s1_pano.png";
+  const std::string bytes = test::readText(p);
+  test::writeText(p, bytes.substr(0, bytes.size() / 2));
+  expectError({"s1_pano.png", "truncated"});
+}
+
+TEST_F(BadInput, CorruptPngData) {
+  const auto p = dir_ / "s1_cam.png";
+  std::string bytes = test::readText(p);
+  for (size_t i = 40; i < bytes.size() - 20; ++i) bytes[i] = static_cast<char>(bytes[i] ^ 0x5a);
+  test::writeText(p, bytes);
+  expectError({"s1_cam.png"});
+}
+
+TEST_F(BadInput, ImageSizeDisagreesWithMetadata) {
+  cv::imwrite((dir_ / "s1_mono.png").string(), cv::Mat(7, 8, CV_8UC3, cv::Scalar(1, 2, 3)));
+  expectError({"snapshots.csv:3", "mono_image", "8 x 7", "8 x 6"});
+}
+
+TEST_F(BadInput, DepthSizeDisagreesWithImage) {
+  cv::imwrite((dir_ / "s1_cam_depth.png").string(), cv::Mat(9, 20, CV_16UC1, cv::Scalar(1000)));
+  expectError({"snapshots.csv:3", "cam_depth", "20 x 9"});
+}
+
+TEST_F(BadInput, DepthOfWrongType) {
+  cv::imwrite((dir_ / "s1_cam_depth.png").string(), cv::Mat(10, 20, CV_8UC1, cv::Scalar(10)));
+  expectError({"cam_depth", "16-bit"});
+}
+
+TEST_F(BadInput, TextInNumbers) {
+  editCsv("s1,current,0.5,", "s1,current,half,");
+  expectError({"snapshots.csv:3", "gt_x_m", "'half'"});
+}
+
+TEST_F(BadInput, NanAndInfinityInNumbers) {
+  editCsv("s1,current,0.5,", "s1,current,nan,");
+  expectError({"snapshots.csv:3", "gt_x_m"});
+  editCsv("s1,current,nan,", "s1,current,inf,");
+  expectError({"snapshots.csv:3", "gt_x_m"});
+}
+
+TEST_F(BadInput, NegativeSonarRange) {
+  editCsv(",0.5,0.6,", ",-0.5,0.6,");
+  expectError({"snapshots.csv:2", "sonar", "negative"});
+}
+
+TEST_F(BadInput, WrongColumnCount) {
+  std::string t = csv();
+  t.insert(t.find('\n', t.find('\n') + 1), ",extra");
+  setCsv(t);
+  expectError({"snapshots.csv:2", "columns"});
+}
+
+TEST_F(BadInput, DuplicateIds) {
+  editCsv("s1,current", "home,current");
+  expectError({"snapshots.csv:3", "duplicate id 'home'", "line 2"});
+}
+
+TEST_F(BadInput, EmptyDataset) {
+  const std::string t = csv();
+  setCsv(t.substr(0, t.find('\n') + 1));
+  expectError({"snapshots.csv", "no snapshots"});
+  setCsv("");
+  expectError({"snapshots.csv", "empty"});
+}
+
+TEST_F(BadInput, PathsLeadingOutOfTheFolder) {
+  editCsv("s1_strip.png", "../s1_strip.png");
+  expectError({"snapshots.csv:3", "strip_image", "out of the dataset folder"});
+  editCsv("../s1_strip.png", (dir_ / "s1_strip.png").string());
+  expectError({"snapshots.csv:3", "strip_image", "absolute path"});
+  // A symbolic link whose target lies outside the dataset folder.
+  fs::copy_file(dir_ / "s1_strip.png", tmp_.path() / "outside.png");
+  fs::create_symlink(tmp_.path() / "outside.png", dir_ / "link.png");
+  editCsv((dir_ / "s1_strip.png").string(), "link.png");
+  expectError({"snapshots.csv:3", "strip_image", "outside the dataset folder"});
+}
+
+TEST_F(BadInput, LinksInsideTheFolderAreFine) {
+  fs::create_symlink("s1_strip.png", dir_ / "alias.png");
+  editCsv("s1_strip.png", "alias.png");
+  EXPECT_NO_THROW(loadDataset(dir_));
+}
+
+TEST_F(BadInput, AbsurdImageDimensionsAreRefusedBeforeDecoding) {
+  // A PNG whose header claims 100000 x 100000 pixels (the data would never fit).
+  std::string png = test::readText(dir_ / "s1_mono.png");
+  auto be32 = [](uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  png.replace(16, 8, be32(100000) + be32(100000));
+  test::writeText(dir_ / "s1_mono.png", png);
+  expectError({"s1_mono.png", "100000 x 100000", "limit"});
+}
+
+TEST_F(BadInput, UnknownColumnIsATypoNotSilence) {
+  editCsv("compass_deg", "compas_deg");
+  expectError({"snapshots.csv:1", "compas_deg", "unknown column"});
+}
+
+TEST_F(BadInput, PartialGroundTruthAndImu) {
+  editCsv("s1,current,0.5,-0.25,", "s1,current,0.5,,");
+  expectError({"snapshots.csv:3", "gt_y_m"});
+}
+
+TEST_F(BadInput, GridCellOutsideTheLayout) {
+  editCsv(",1,1,", ",5,1,");
+  expectError({"snapshots.csv:3", "grid_i", "outside"});
+}
+
+TEST_F(BadInput, YamlSyntaxError) {
+  setYaml("format: hominglab-dataset\nformat_version: 1\nname: [unclosed\n");
+  expectError({"dataset.yaml", "YAML syntax error"});
+}
+
+TEST_F(BadInput, YamlFieldErrorsNameLineAndField) {
+  editYaml("scale_m: 0.001", "scale_m: lots");
+  expectError({"dataset.yaml:", "views[0].depth.scale_m", "'lots'"});
+  editYaml("scale_m: lots", "scale_m: -1");
+  expectError({"dataset.yaml:", "scale_m", "positive"});
+}
+
+TEST_F(BadInput, NewerFormatVersionAndUnknownKind) {
+  editYaml("format_version: 1", "format_version: 7");
+  expectError({"dataset.yaml:", "format_version", "newer"});
+  editYaml("format_version: 7", "format_version: 1");
+  editYaml("kind: mono", "kind: fisheye");
+  expectError({"dataset.yaml:", "kind", "fisheye"});
+}
+
+TEST_F(BadInput, DuplicateViewNames) {
+  editYaml("name: mono", "name: cam");
+  expectError({"dataset.yaml:", "appears twice"});
+}
+
+TEST_F(BadInput, AbsurdSizesInMetadata) {
+  editYaml("width: 8, height: 6", "width: 100000, height: 100000");
+  expectError({"dataset.yaml:", "width", "between"});
+}
+
+TEST_F(BadInput, NotAFolder) { EXPECT_THROW(loadDataset(dir_ / "dataset.yaml"), DatasetError); }
+
+}  // namespace
+}  // namespace hl

@@ -1,0 +1,6 @@
+# The core must not depend on Qt or VTK (ARCHITECTURE.md).
+add_test(NAME house_core_has_no_qt_or_vtk
+  COMMAND ${CMAKE_COMMAND} -DROOT=${HOMINGLAB_SOURCE_ROOT} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)
+# The CLI executable must not link Qt or VTK.
+add_test(NAME house_cli_links_no_qt_or_vtk
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:hominglab-cli> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_links.cmake)
