@@ -4,6 +4,7 @@
 #                   (no display: run the batch evaluation of that dataset and print it)
 #   ./dev.sh test   install what is missing, build, run the whole test suite (ctest)
 #   ./dev.sh build  install what is missing and build only
+#   ./dev.sh sanitize  build the core and CLI with ASan + UBSan in build-asan and run their tests
 # Safe to run repeatedly: apt runs only when a package is missing.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -42,8 +43,34 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
+run_tests() {
+  # GUI tests register themselves under xvfb-run or with QT_QPA_PLATFORM=offscreen.
+  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900 "$@"
+}
+
+sanitize() {
+  local dir=build-asan
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=OFF \
+    -DHOMINGLAB_BUILD_BENCHMARKS=OFF -DHOMINGLAB_WERROR=OFF >/dev/null
+  cmake --build "$dir" -j "$JOBS"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 1800 -LE slow
+}
+
+run_app() {
+  local data=datasets/lab-stereo
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x "$BUILD_DIR/app/gui/hominglab" ]; then
+    exec "$BUILD_DIR/app/gui/hominglab" "$data"
+  fi
+  echo "dev.sh: no display; describing $data with the batch tool instead of opening the GUI" >&2
+  "$BUILD_DIR/app/cli/hominglab-cli" info "$data" --table
+}
+
 case "${1:-}" in
   deps) install_missing ;;
   build) install_missing; build ;;
-  *) echo "usage: ./dev.sh run|test|build" >&2; exit 2 ;;
+  run) install_missing; build; run_app ;;
+  test) shift; install_missing; build; run_tests "$@" ;;
+  sanitize) install_missing; sanitize ;;
+  *) echo "usage: ./dev.sh run|test|build|sanitize" >&2; exit 2 ;;
 esac

@@ -1,7 +1,9 @@
 // hominglab-cli info DATASET: summary plus a full validation (every image decoded).
+#include <algorithm>
 #include <iomanip>
 #include <map>
 #include <ostream>
+#include <sstream>
 
 #include "commands.h"
 #include "dataset/errors.h"
@@ -57,6 +59,33 @@ void printSummary(const Dataset& ds, std::ostream& o) {
     << ", sonar " << sonar << "/" << n << "\n";
 }
 
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+// One row per snapshot: what the dataset holds, in the units of the files.
+void printTable(const Dataset& ds, std::ostream& o) {
+  o << "\n"
+    << std::left << std::setw(14) << "id" << std::setw(10) << "set" << std::right << std::setw(8) << "x [m]"
+    << std::setw(8) << "y [m]" << std::setw(10) << "hdg [deg]" << std::setw(11) << "roll [deg]" << std::setw(12)
+    << "pitch [deg]" << std::setw(14) << "compass [deg]" << std::setw(15) << "min sonar [m]"
+    << "\n";
+  const std::string none = "-";
+  for (const auto& s : ds.snapshots) {
+    const auto& g = s.ground_truth;
+    double sonar_min = 0;
+    if (s.sonar) sonar_min = *std::min_element(s.sonar->begin(), s.sonar->end());
+    o << std::left << std::setw(14) << s.id << std::setw(10) << (s.set.empty() ? none : s.set) << std::right
+      << std::setw(8) << (g ? fixed(g->x, 2) : none) << std::setw(8) << (g ? fixed(g->y, 2) : none) << std::setw(10)
+      << (g ? fixed(rad2deg(g->heading), 1) : none) << std::setw(11) << (s.imu ? fixed(rad2deg(s.imu->roll), 1) : none)
+      << std::setw(12) << (s.imu ? fixed(rad2deg(s.imu->pitch), 1) : none) << std::setw(14)
+      << (s.compass ? fixed(rad2deg(*s.compass), 1) : none) << std::setw(15) << (s.sonar ? fixed(sonar_min, 2) : none)
+      << "\n";
+  }
+}
+
 }  // namespace
 
 int runInfo(const std::vector<std::string>& args, Io io) {
@@ -65,10 +94,11 @@ int runInfo(const std::vector<std::string>& args, Io io) {
       "Exit 0 if valid, 2 if invalid (the reasons name file, line and field)."};
   app.name(args.empty() ? "info" : args[0]);
   std::string path, format = "auto";
-  bool quick = false;
+  bool quick = false, table = false;
   app.add_option("DATASET", path, "dataset folder")->required();
   app.add_option("--format", format, "force a format instead of detecting it")->capture_default_str();
   app.add_flag("--quick", quick, "check files and headers only, do not decode every image");
+  app.add_flag("--table", table, "also print one row per snapshot (pose, IMU, compass, nearest sonar)");
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
   Dataset ds;
@@ -82,6 +112,7 @@ int runInfo(const std::vector<std::string>& args, Io io) {
     return kExitRuntime;
   }
   printSummary(ds, io.out);
+  if (table) printTable(ds, io.out);
   if (quick) {
     io.out << "valid     files and headers checked (--quick: images not decoded)\n";
     return kExitOk;

@@ -1,6 +1,8 @@
 // hominglab-cli simulate: render a synthetic dataset in a named world and write it in the
 // native format. Interrupted runs leave nothing behind (NativeWriter's partial folder).
 #include <chrono>
+
+#include <opencv2/imgproc.hpp>
 #include <ostream>
 
 #include "commands.h"
@@ -57,7 +59,7 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
   uint64_t seed = 1;
   double heading_deg = 0, roll_deg = 0, pitch_deg = 0, imu_noise = 0, compass_noise = 0, sonar_noise = 0;
   std::vector<std::string> homes, route, poses;
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, grey = false, no_depth = false;
   app.add_option("--world", world_name, "lab, clutter, field or room-grid")->capture_default_str();
   app.add_option("--out,-o", out, "output dataset folder")->required();
   app.add_option("--name", name, "dataset name (default: the output folder's name)");
@@ -86,6 +88,8 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
       ->check(CLI::Range(1, 8));
   app.add_option("--threads", threads, "render threads (0 = all cores); output does not depend on it")
       ->capture_default_str();
+  app.add_flag("--grey", grey, "write 8-bit grey images instead of colour");
+  app.add_flag("--no-depth", no_depth, "write no depth images (e.g. Bielefeld-like panorama grids)");
   app.add_flag("--force", force, "replace an existing output folder");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   if (auto rc = parseArgs(app, args, io)) return *rc;
@@ -114,6 +118,13 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
       } else {
         throw CLI::ValidationError("--views", "unknown view '" + v + "' (strip, pano, rgbd, omni)");
       }
+    }
+
+    for (auto& v : meta.views) {
+      if (!no_depth) continue;
+      if (v.kind == ViewKind::StereoStrip || v.kind == ViewKind::Rgbd)
+        throw CLI::ValidationError("--no-depth", "view '" + v.name + "' (" + toString(v.kind) + ") needs depth");
+      v.depth.kind = DepthEncoding::Kind::None;
     }
 
     std::vector<PlannedPose> plan;
@@ -192,7 +203,11 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
       s.cell = p.cell;
       s.timestamp = p.timestamp;
       std::vector<View> views;
-      for (const auto& spec : meta.views) views.push_back(render(world, spec, p.pose, ropt));
+      for (const auto& spec : meta.views) {
+        View v = render(world, spec, p.pose, ropt);
+        if (grey) cv::cvtColor(v.image, v.image, cv::COLOR_BGR2GRAY);
+        views.push_back(std::move(v));
+      }
       writer.add(std::move(s), views);
       if (!quiet) {
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

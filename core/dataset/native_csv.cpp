@@ -1,4 +1,5 @@
 // snapshots.csv of the native format: one row per snapshot, units in the column names.
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -138,7 +139,6 @@ std::string nativeCsv(const Dataset& ds) {
   }
   for (size_t i = 0; i < header.size(); ++i) o << (i ? "," : "") << header[i];
   o << "\n";
-  const double r2d = 180.0 / kPi;
   auto opt = [](const std::optional<double>& v, double scale = 1.0) {
     return v ? formatNumber(*v * scale) : std::string();
   };
@@ -149,16 +149,18 @@ std::string nativeCsv(const Dataset& ds) {
     const auto& g = s.ground_truth;
     f.push_back(g ? formatNumber(g->x) : "");
     f.push_back(g ? formatNumber(g->y) : "");
-    f.push_back(g ? formatNumber(g->heading * r2d) : "");
-    f.push_back(g ? formatNumber(g->tilt.roll * r2d) : "");
-    f.push_back(g ? formatNumber(g->tilt.pitch * r2d) : "");
-    f.push_back(s.imu ? formatNumber(s.imu->roll * r2d) : "");
-    f.push_back(s.imu ? formatNumber(s.imu->pitch * r2d) : "");
-    f.push_back(opt(s.compass, r2d));
+    f.push_back(g ? formatDegrees(g->heading) : "");
+    f.push_back(g ? formatDegrees(g->tilt.roll) : "");
+    f.push_back(g ? formatDegrees(g->tilt.pitch) : "");
+    f.push_back(s.imu ? formatDegrees(s.imu->roll) : "");
+    f.push_back(s.imu ? formatDegrees(s.imu->pitch) : "");
+    f.push_back((s.compass ? formatDegrees(*s.compass) : std::string()));
     f.push_back(opt(s.timestamp));
     f.push_back(s.cell ? std::to_string(s.cell->i) : "");
     f.push_back(s.cell ? std::to_string(s.cell->j) : "");
-    for (int k = 0; k < kSonarCount; ++k) f.push_back(s.sonar ? formatNumber((*s.sonar)[static_cast<size_t>(k)]) : "");
+    // Sonar to the micrometre: far below any sonar's resolution, and readable.
+    for (int k = 0; k < kSonarCount; ++k)
+      f.push_back(s.sonar ? formatNumber(std::round((*s.sonar)[static_cast<size_t>(k)] * 1e6) / 1e6) : "");
     for (size_t v = 0; v < ds.views.size(); ++v) {
       f.push_back(v < s.views.size() ? csvEscape(s.views[v].image) : "");
       if (ds.views[v].has_depth()) f.push_back(v < s.views.size() ? csvEscape(s.views[v].depth) : "");

@@ -195,24 +195,37 @@ std::string list(const std::vector<double>& v, double scale = 1.0) {
   return s + "]";
 }
 
+std::string degreeList(const std::vector<double>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + formatDegrees(v[i]);
+  return s + "]";
+}
+
 void writeIntrinsics(std::ostringstream& o, const PinholeIntrinsics& k) {
   o << "width: " << k.width << ", height: " << k.height << ", fx: " << formatNumber(k.fx)
     << ", fy: " << formatNumber(k.fy) << ", cx: " << formatNumber(k.cx) << ", cy: " << formatNumber(k.cy);
 }
 
-void writeElevation(std::ostringstream& o, const ElevationModel& e) {
+// `rows` > 0: a panorama, whose degree-1 models are written as linear (top and bottom edge).
+void writeElevation(std::ostringstream& o, const ElevationModel& e, int rows) {
   if (!e.defined()) {
     o << "    elevation: {model: none}\n";
     return;
   }
-  o << "    elevation: {model: polynomial, coefficients_deg: " << list(e.coeffs, 180.0 / kPi) << "}\n";
+  if (rows > 0 && e.coeffs.size() == 2) {
+    o << "    elevation: {model: linear, top_deg: " << formatDegrees(e(-0.5))
+      << ", bottom_deg: " << formatDegrees(e(rows - 0.5)) << "}\n";
+    return;
+  }
+  std::string c = "[";
+  for (size_t i = 0; i < e.coeffs.size(); ++i) c += (i ? ", " : "") + formatSignificant(rad2deg(e.coeffs[i]), 12);
+  o << "    elevation: {model: polynomial, coefficients_deg: " << c << "]}\n";
 }
 
 }  // namespace
 
 std::string nativeYaml(const Dataset& ds) {
   std::ostringstream o;
-  const double r2d = 180.0 / kPi;
   o << "# HomingLab native dataset (see datasets/README.md in the HomingLab sources).\n";
   o << "format: hominglab-dataset\n";
   o << "format_version: " << kNativeFormatVersion << "\n";
@@ -225,15 +238,14 @@ std::string nativeYaml(const Dataset& ds) {
       << "]\n  spacing_m: [" << formatNumber(g.spacing.x()) << ", " << formatNumber(g.spacing.y()) << "]\n  size: ["
       << g.nx << ", " << g.ny << "]\n";
   }
-  o << "sonar:\n  angles_deg: " << list({ds.sonar.angles.begin(), ds.sonar.angles.end()}, r2d)
-    << "\n  half_beam_deg: " << formatNumber(ds.sonar.half_beam * r2d)
+  o << "sonar:\n  angles_deg: " << degreeList({ds.sonar.angles.begin(), ds.sonar.angles.end()})
+    << "\n  half_beam_deg: " << formatDegrees(ds.sonar.half_beam)
     << "\n  max_range_m: " << formatNumber(ds.sonar.max_range) << "\n";
   o << "views:\n";
   for (const auto& v : ds.views) {
     o << "  - name: " << v.name << "\n    kind: " << toString(v.kind) << "\n";
     o << "    mount: {position_m: " << list({v.mount.position.x(), v.mount.position.y(), v.mount.position.z()})
-      << ", pan_deg: " << formatNumber(v.mount.pan * r2d) << ", tilt_deg: " << formatNumber(v.mount.tilt * r2d)
-      << "}\n";
+      << ", pan_deg: " << formatDegrees(v.mount.pan) << ", tilt_deg: " << formatDegrees(v.mount.tilt) << "}\n";
     switch (v.depth.kind) {
       case DepthEncoding::Kind::None: o << "    depth: {encoding: none}\n"; break;
       case DepthEncoding::Kind::Depth16:
@@ -248,14 +260,14 @@ std::string nativeYaml(const Dataset& ds) {
     switch (v.kind) {
       case ViewKind::Panorama:
         o << "    width: " << v.panorama.width << "\n    height: " << v.panorama.height
-          << "\n    azimuth_left_deg: " << formatNumber(v.panorama.azimuth_left * r2d)
+          << "\n    azimuth_left_deg: " << formatDegrees(v.panorama.azimuth_left)
           << "\n    clockwise: " << (v.panorama.clockwise ? "true" : "false") << "\n";
-        writeElevation(o, v.panorama.elevation);
+        writeElevation(o, v.panorama.elevation, v.panorama.height);
         break;
       case ViewKind::StereoStrip:
         o << "    sub_images:\n";
         for (size_t i = 0; i < v.strip.sub_images.size(); ++i) {
-          o << "      - {pan_deg: " << formatNumber(v.strip.pans[i] * r2d) << ", ";
+          o << "      - {pan_deg: " << formatDegrees(v.strip.pans[i]) << ", ";
           writeIntrinsics(o, v.strip.sub_images[i]);
           o << "}\n";
         }
@@ -271,7 +283,7 @@ std::string nativeYaml(const Dataset& ds) {
           << formatNumber(v.omni.cx) << ", " << formatNumber(v.omni.cy)
           << "]\n    r_inner_px: " << formatNumber(v.omni.r_inner)
           << "\n    r_outer_px: " << formatNumber(v.omni.r_outer) << "\n";
-        writeElevation(o, v.omni.elevation);
+        writeElevation(o, v.omni.elevation, 0);
         break;
     }
   }

@@ -1,6 +1,9 @@
 #include "dataset/yaml_util.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "dataset/csv.h"
 #include "dataset/errors.h"
@@ -85,6 +88,17 @@ std::string formatNumber(double v) {
   char buf[64];
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
+}
+
+std::string formatSignificant(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return formatNumber(std::strtod(buf, nullptr));
+}
+
+std::string formatDegrees(double radians) {
+  const double deg = radians * (180.0 / 3.14159265358979323846);
+  return formatNumber(std::round(deg * 1e9) / 1e9 + 0.0);  // + 0.0 turns -0 into 0
 }
 
 }  // namespace hl

@@ -31,5 +31,9 @@ struct YamlCtx {
 
 // Shortest text that reads back to the same double.
 std::string formatNumber(double v);
+// `digits` significant digits, shortest form (for fitted coefficients).
+std::string formatSignificant(double v, int digits);
+// Radians written as degrees, rounded to 1e-9 degree so that 30 degrees reads "30".
+std::string formatDegrees(double radians);
 
 }  // namespace hl

@@ -1,0 +1,12 @@
+hominglab_add_test(cli_test SOURCES cli_test.cpp ../dataset/dataset_fixtures.cpp DEPS hl_cli hl_dataset)
+target_include_directories(cli_test PRIVATE ${HOMINGLAB_SOURCE_ROOT}/tests/dataset)
+
+# The bundled samples must be exactly what datasets/regenerate.sh produces.
+add_test(NAME samples_regenerate_bytes_match
+  COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_samples.sh $<TARGET_FILE:hominglab-cli> ${HOMINGLAB_SOURCE_ROOT})
+set_tests_properties(samples_regenerate_bytes_match PROPERTIES TIMEOUT 1200 LABELS slow)
+
+# Exit codes of the real executable: SIGINT during simulate gives 130 and leaves nothing.
+add_test(NAME cli_interrupt_leaves_nothing
+  COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_interrupt.sh $<TARGET_FILE:hominglab-cli>)
+set_tests_properties(cli_interrupt_leaves_nothing PROPERTIES TIMEOUT 300)

@@ -1,0 +1,164 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "commands.h"
+#include "dataset/load.h"
+#include "dataset_fixtures.h"
+#include "testing.h"
+
+namespace hl {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result cli(std::vector<std::string> args, const CancelFlag* cancel = nullptr) {
+  args.insert(args.begin(), "hominglab-cli");
+  std::ostringstream out, err;
+  const int code = cli::run(args, {out, err, cancel});
+  return {code, out.str(), err.str()};
+}
+
+// Names of the files that differ between two folders (or exist in one only).
+std::vector<std::string> differingFiles(const fs::path& a, const fs::path& b) {
+  std::set<std::string> names;
+  for (const auto& d : {a, b})
+    for (const auto& e : fs::directory_iterator(d)) names.insert(e.path().filename().string());
+  std::vector<std::string> out;
+  for (const auto& n : names)
+    if (!fs::exists(a / n) || !fs::exists(b / n) || test::readText(a / n) != test::readText(b / n)) out.push_back(n);
+  return out;
+}
+
+TEST(Cli, HelpAndUnknownCommand) {
+  auto r = cli({"--help"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("simulate"), std::string::npos);
+  EXPECT_NE(r.out.find("exit codes"), std::string::npos);
+  r = cli({"frobnicate"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown command"), std::string::npos);
+  EXPECT_EQ(cli({}).code, 2);
+  r = cli({"info", "--help"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("--quick"), std::string::npos);
+}
+
+TEST(Cli, InfoDescribesAndValidates) {
+  test::TempDir tmp;
+  const auto dir = test::writeSmallDataset(tmp.path());
+  const auto r = cli({"info", dir.string(), "--table"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("dataset   small"), std::string::npos);
+  EXPECT_NE(r.out.find("stereo-strip"), std::string::npos);
+  EXPECT_NE(r.out.find("set home"), std::string::npos);
+  EXPECT_NE(r.out.find("valid     "), std::string::npos);
+  EXPECT_NE(r.out.find("route-a"), std::string::npos);  // the table
+}
+
+TEST(Cli, InfoExitsTwoWithReasonsOnBadInput) {
+  test::TempDir tmp;
+  const auto dir = test::writeSmallDataset(tmp.path());
+  // A corrupt image is found only by decoding: info lists it and exits 2.
+  std::string png = test::readText(dir / "s1_cam.png");
+  for (size_t i = 40; i < png.size() - 20; ++i) png[i] = static_cast<char>(png[i] ^ 0x33);
+  test::writeText(dir / "s1_cam.png", png);
+  auto r = cli({"info", dir.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("s1_cam.png"), std::string::npos) << r.out;
+  // A metadata error stops loading: exit 2 with file and line.
+  test::writeText(dir / "snapshots.csv", "id,set\n");
+  r = cli({"info", dir.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("snapshots.csv"), std::string::npos) << r.err;
+  EXPECT_EQ(cli({"info", (tmp.path() / "absent").string()}).code, 2);
+  EXPECT_EQ(cli({"info"}).code, 2);  // usage
+}
+
+TEST(Cli, SimulateWritesAValidDatasetDeterministically) {
+  test::TempDir tmp;
+  const std::vector<std::string> base = {"simulate",
+                                         "--world",
+                                         "lab",
+                                         "--grid",
+                                         "2x1",
+                                         "--spacing",
+                                         "0.5",
+                                         "--views",
+                                         "strip,pano,rgbd,omni",
+                                         "--strip-size",
+                                         "40x30",
+                                         "--pano-size",
+                                         "90x20",
+                                         "--rgbd-size",
+                                         "32x24",
+                                         "--omni-size",
+                                         "48",
+                                         "--home",
+                                         "0,0,0",
+                                         "--home",
+                                         "rolled=0,0,0,20,0",
+                                         "--imu-noise",
+                                         "0.5",
+                                         "--quiet",
+                                         "--name",
+                                         "t"};
+  auto a = base, b = base;
+  a.insert(a.end(), {"--out", (tmp.path() / "a").string(), "--threads", "1"});
+  b.insert(b.end(), {"--out", (tmp.path() / "b").string(), "--threads", "2"});
+  auto r = cli(a);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(cli(b).code, 0);
+  // Same seed, same bytes, at any thread count.
+  EXPECT_EQ(differingFiles(tmp.path() / "a", tmp.path() / "b"), std::vector<std::string>{});
+
+  const Dataset ds = loadDataset(tmp.path() / "a");
+  ASSERT_EQ(ds.snapshots.size(), 4u);
+  EXPECT_EQ(ds.views.size(), 4u);
+  EXPECT_TRUE(validateDataset(ds).ok());
+  const Snapshot* rolled = ds.find("rolled");
+  ASSERT_NE(rolled, nullptr);
+  EXPECT_EQ(rolled->set, "home");
+  EXPECT_NEAR(rolled->ground_truth->tilt.roll, 20.0 * 3.14159265358979 / 180, 1e-9);
+  EXPECT_TRUE(rolled->sonar.has_value());
+  ASSERT_TRUE(ds.grid);
+  EXPECT_EQ(ds.grid->nx, 2);
+  EXPECT_EQ(cli({"info", (tmp.path() / "a").string()}).code, 0);
+  // Existing output is refused without --force.
+  r = cli(a);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("already exists"), std::string::npos);
+}
+
+TEST(Cli, SimulateRejectsBadOptions) {
+  test::TempDir tmp;
+  const auto out = (tmp.path() / "x").string();
+  EXPECT_EQ(cli({"simulate", "--world", "moon", "--pose", "0,0,0", "--out", out}).code, 2);
+  EXPECT_EQ(cli({"simulate", "--pose", "0,zero,0", "--out", out}).code, 2);
+  EXPECT_EQ(cli({"simulate", "--grid", "3by3", "--out", out}).code, 2);
+  EXPECT_EQ(cli({"simulate", "--views", "lidar", "--pose", "0,0,0", "--out", out}).code, 2);
+  EXPECT_EQ(cli({"simulate", "--world", "lab", "--out", out}).code, 2);  // nothing to render
+  EXPECT_EQ(cli({"simulate", "--pose", "0,0,0"}).code, 2);               // --out missing
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, SimulateCancelledLeavesNothing) {
+  test::TempDir tmp;
+  CancelFlag cancel{true};
+  const auto out = tmp.path() / "c";
+  const auto r =
+      cli({"simulate", "--pose", "0,0,0", "--views", "pano", "--pano-size", "36x8", "--out", out.string()}, &cancel);
+  EXPECT_EQ(r.code, 130);
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(tmp.path())) ADD_FAILURE() << "left behind: " << e.path();
+}
+
+}  // namespace
+}  // namespace hl
