@@ -50,7 +50,7 @@ run_tests() {
 
 sanitize() {
   local dir=build-asan
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=OFF \
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=OFF \
     -DHOMINGLAB_BUILD_BENCHMARKS=OFF -DHOMINGLAB_WERROR=OFF >/dev/null
   cmake --build "$dir" -j "$JOBS"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

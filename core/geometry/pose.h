@@ -16,7 +16,7 @@ struct Pose {
   double x = 0.0;        // m, world X
   double y = 0.0;        // m, world Y
   double heading = 0.0;  // rad, CCW from world X
-  Tilt tilt;             // rad
+  Tilt tilt{};           // rad
   double z = 0.0;        // m, height of the robot frame origin above the world origin
 
   // Rotation robot -> world: Rz(heading) * Ry(pitch) * Rx(roll).

@@ -1,0 +1,296 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTableView>
+
+#include "dataset_drop.h"
+#include "hominglab/version.h"
+#include "load_jobs.h"
+#include "widgets/sensor_panel.h"
+#include "widgets/snapshot_list.h"
+#include "widgets/snapshot_view.h"
+
+namespace hl::gui {
+
+namespace {
+
+constexpr const char* kGeometryKey = "mainWindow/geometry";
+constexpr const char* kStateKey = "mainWindow/state";
+constexpr const char* kLastDirKey = "mainWindow/lastOpenDir";
+
+QString displayName(const Dataset& ds, const QString& path) {
+  return ds.name.empty() ? QFileInfo(path).fileName() : QString::fromStdString(ds.name);
+}
+
+QString countText(size_t n, const char* noun) {
+  return QString("%1 %2%3").arg(n).arg(QString::fromLatin1(noun), n == 1 ? "" : "s");
+}
+
+QString welcomeText() {
+  return QObject::tr("Open a dataset folder with File > Open Dataset… (Ctrl+O),\nor drop a folder onto this window.");
+}
+
+}  // namespace
+
+MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
+    : QMainWindow(parent),
+      options_(std::move(options)),
+      own_settings_(options_.settings ? nullptr : std::make_unique<QSettings>()),
+      settings_(options_.settings ? options_.settings : own_settings_.get()),
+      recent_(settings_),
+      list_(new SnapshotList),
+      view_(new SnapshotView),
+      sensors_(new SensorPanel),
+      status_info_(new QLabel),
+      busy_(new QProgressBar) {
+  setAcceptDrops(true);
+  setCentralWidget(view_);
+  view_->showMessage(welcomeText());
+  buildDocks();
+  buildMenus();
+
+  busy_->setRange(0, 0);  // indeterminate: loaders report no progress yet
+  busy_->setMaximumWidth(120);
+  busy_->setVisible(false);
+  statusBar()->addPermanentWidget(status_info_);
+  statusBar()->addPermanentWidget(busy_);
+
+  connect(list_, &SnapshotList::currentSnapshotChanged, this, &MainWindow::snapshotChanged);
+
+  resize(1280, 800);
+  if (options_.restore_layout) {
+    restoreGeometry(settings_->value(kGeometryKey).toByteArray());
+    restoreState(settings_->value(kStateKey).toByteArray());
+  }
+  updateTitleAndStatus();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  auto* list_dock = new QDockWidget(tr("Snapshots"), this);
+  list_dock->setObjectName("snapshotsDock");
+  list_dock->setWidget(list_);
+  addDockWidget(Qt::LeftDockWidgetArea, list_dock);
+
+  // The sensor panel is tall (16 sonar rows): it scrolls rather than forcing the window height.
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(sensors_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* sensor_dock = new QDockWidget(tr("Sensors"), this);
+  sensor_dock->setObjectName("sensorsDock");
+  sensor_dock->setWidget(scroll);
+  addDockWidget(Qt::RightDockWidgetArea, sensor_dock);
+  resizeDocks({list_dock, sensor_dock}, {340, 260}, Qt::Horizontal);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open Dataset…"), this, &MainWindow::chooseDataset);
+  open->setShortcut(QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  rebuildRecentMenu();
+  QAction* reload = file->addAction(tr("Re&load"), this, [this] {
+    if (!dataset_) return;
+    const int cur = list_->currentSnapshot();
+    openDataset(dataset_path_,
+                cur >= 0 ? QString::fromStdString(dataset_->snapshots[static_cast<size_t>(cur)].id) : QString());
+  });
+  reload->setShortcut(QKeySequence::Refresh);
+  QAction* close = file->addAction(tr("&Close Dataset"), this, &MainWindow::closeDataset);
+  close->setShortcut(QKeySequence::Close);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  view_menu_ = menuBar()->addMenu(tr("&View"));
+  for (auto* dock : findChildren<QDockWidget*>()) view_menu_->addAction(dock->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About HomingLab"), this, [this] {
+    QMessageBox::about(
+        this, tr("About HomingLab"),
+        tr("<b>HomingLab %1</b><p>A workbench for dataset-driven visual homing of mobile robots.</p>").arg(kVersion));
+  });
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList paths = recent_.paths();
+  for (int i = 0; i < paths.size(); ++i) {
+    QString label = paths[i];
+    label.replace('&', "&&");
+    const QString path = paths[i];
+    QAction* act =
+        recent_menu_->addAction(QString("&%1 %2").arg(i + 1).arg(label), this, [this, path] { openDataset(path); });
+    act->setData(path);
+  }
+  if (paths.isEmpty()) recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+  recent_menu_->addSeparator();
+  QAction* clear = recent_menu_->addAction(tr("&Clear Menu"), this, [this] {
+    recent_.clear();
+    rebuildRecentMenu();
+  });
+  clear->setEnabled(!paths.isEmpty());
+}
+
+void MainWindow::chooseDataset() {
+  const QString start = settings_->value(kLastDirKey, dataset_path_).toString();
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Dataset Folder"), start);
+  if (dir.isEmpty()) return;
+  settings_->setValue(kLastDirKey, QFileInfo(dir).absolutePath());
+  openDataset(dir);
+}
+
+void MainWindow::openDataset(const QString& path, const QString& select_id) {
+  const int request = ++dataset_request_;
+  ++loading_dataset_;
+  busy_->setVisible(true);
+  statusBar()->showMessage(tr("Opening %1…").arg(path));
+  runInBackground(
+      this, [path] { return loadDatasetJob(path); },
+      [this, request, select_id](const DatasetJobResult& r) {
+        busy_->setVisible(--loading_dataset_ > 0);
+        if (request == dataset_request_) datasetLoaded(r, select_id);  // else a newer open superseded it
+      });
+}
+
+void MainWindow::datasetLoaded(const DatasetJobResult& r, const QString& select_id) {
+  statusBar()->clearMessage();
+  if (!r.dataset) {
+    reportError(tr("Cannot open dataset"), r.error);
+    return;
+  }
+  dataset_ = r.dataset;
+  dataset_path_ = QFileInfo(r.path).absoluteFilePath();
+  recent_.add(dataset_path_);
+  rebuildRecentMenu();
+  list_->setDataset(dataset_);
+  sensors_->clear();
+  updateTitleAndStatus();
+  emit datasetOpened(dataset_path_);
+
+  if (dataset_->snapshots.empty()) {
+    view_->showMessage(tr("This dataset has no snapshots."));
+    return;
+  }
+  if (!select_id.isEmpty() && !list_->selectId(select_id))
+    reportError(tr("Unknown snapshot"), tr("%1: no snapshot with id '%2'").arg(dataset_path_, select_id));
+  if (list_->currentSnapshot() < 0) list_->selectSnapshot(0);
+  list_->table()->setFocus();  // arrow keys step through the snapshots
+}
+
+void MainWindow::closeDataset() {
+  ++dataset_request_;  // results of loads still running are dropped
+  dataset_.reset();
+  dataset_path_.clear();
+  list_->setDataset(nullptr);
+  sensors_->clear();
+  view_->showMessage(welcomeText());
+  updateTitleAndStatus();
+}
+
+void MainWindow::snapshotChanged(int index) {
+  views_wanted_ = -1;
+  if (!dataset_ || index < 0 || index >= static_cast<int>(dataset_->snapshots.size())) {
+    sensors_->clear();
+    if (dataset_) view_->showMessage(tr("No snapshot selected."));
+    return;
+  }
+  sensors_->setSnapshot(dataset_->snapshots[static_cast<size_t>(index)], dataset_->sonar);
+  requestViews(index);
+}
+
+void MainWindow::requestViews(int index) {
+  views_wanted_ = index;
+  if (views_in_flight_) return;  // viewsLoaded() starts the newest wish when the running one ends
+  views_in_flight_ = true;
+  runInBackground(
+      this, [ds = dataset_, index] { return loadViewsJob(ds, index); },
+      [this](const ViewsJobResult& r) { viewsLoaded(r); });
+}
+
+void MainWindow::viewsLoaded(const ViewsJobResult& r) {
+  views_in_flight_ = false;
+  if (r.dataset != dataset_ || r.snapshot != views_wanted_) {
+    if (dataset_ && views_wanted_ >= 0) requestViews(views_wanted_);
+    return;
+  }
+  const QString id = QString::fromStdString(dataset_->snapshots[static_cast<size_t>(r.snapshot)].id);
+  if (!r.views) {
+    view_->showMessage(tr("Cannot show snapshot %1:\n%2").arg(id, r.error));
+    reportError(tr("Cannot decode snapshot"), r.error);
+    return;
+  }
+  view_->setViews(std::move(*r.views));
+  emit snapshotShown(r.snapshot);
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+  statusBar()->showMessage(message, 10000);
+  emit errorReported(message);
+  if (options_.error_sink) {
+    options_.error_sink(title, message);
+  } else {
+    QMessageBox::critical(this, title, message);
+  }
+}
+
+void MainWindow::updateTitleAndStatus() {
+  if (!dataset_) {
+    setWindowTitle(QStringLiteral("HomingLab"));
+    status_info_->setText(tr("No dataset"));
+    return;
+  }
+  const Dataset& ds = *dataset_;
+  const QString name = displayName(ds, dataset_path_);
+  setWindowTitle(QStringLiteral("HomingLab \u2014 ") + name);
+  QStringList views;
+  for (const auto& v : ds.views) views << QString::fromStdString(v.name);
+  QStringList parts{name, QString("%1 v%2").arg(QString::fromStdString(ds.format)).arg(ds.format_version),
+                    countText(ds.snapshots.size(), "snapshot"),
+                    countText(ds.views.size(), "view") + " (" + views.join(", ") + ")"};
+  QStringList sets;
+  for (const auto& s : ds.sets()) sets << QString::fromStdString(s);
+  if (!sets.isEmpty()) parts << tr("sets: %1").arg(sets.join(", "));
+  if (ds.grid) parts << tr("grid %1×%2").arg(ds.grid->nx).arg(ds.grid->ny);
+  status_info_->setText(parts.join(QStringLiteral(" · ")));
+  status_info_->setToolTip(dataset_path_);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!datasetDirFromMime(*event->mimeData()).isEmpty()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString dir = datasetDirFromMime(*event->mimeData());
+  if (dir.isEmpty()) return;
+  event->acceptProposedAction();
+  openDataset(dir);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (options_.restore_layout) {
+    settings_->setValue(kGeometryKey, saveGeometry());
+    settings_->setValue(kStateKey, saveState());
+  }
+  QMainWindow::closeEvent(event);
+}
+
+}  // namespace hl::gui

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Regenerates the README figures: a rendered strip and panorama, and the GUI screenshot.
+#   resources/readme/make_figures.sh [BUILD_DIR]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$here/../..
+build=${1:-$root/build}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$build/app/cli/hominglab-cli" simulate --world lab --views strip,pano --pose view=0.5,-0.3,20 \
+  --out "$tmp/fig" --quiet
+cp "$tmp/fig/view_strip.png" "$here/strip-5x320x240.png"
+cp "$tmp/fig/view_pano.png" "$here/panorama-720x150.png"
+xvfb-run -a -s "-screen 0 1400x900x24" "$build/app/gui/hominglab" "$root/datasets/lab-stereo" \
+  --select home-rolled --screenshot "$here/gui.png"

@@ -1,0 +1,223 @@
+#include "main_window.h"
+
+#include <gtest/gtest.h>
+#include <QApplication>
+#include <QDropEvent>
+#include <QMenu>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QUrl>
+
+#include "sample_dataset.h"
+#include "testing.h"
+#include "widgets/image_view.h"
+#include "widgets/sensor_panel.h"
+#include "widgets/snapshot_list.h"
+#include "widgets/snapshot_list_model.h"
+#include "widgets/snapshot_view.h"
+#include "widgets/view_panel.h"
+
+namespace hl::gui {
+namespace {
+
+constexpr int kWaitMs = 30000;  // generous: CI machines are shared
+
+QString q(const std::filesystem::path& p) { return QString::fromStdString(p.string()); }
+
+// A window whose errors are collected instead of shown in modal dialogs.
+struct WindowFixture : ::testing::Test {
+  test::TempDir tmp;
+  QSettings settings{q(tmp.path() / "settings.ini"), QSettings::IniFormat};
+  QStringList errors;
+  std::unique_ptr<MainWindow> window;
+
+  void SetUp() override {
+    MainWindowOptions o;
+    o.settings = &settings;
+    o.restore_layout = false;
+    o.error_sink = [this](const QString&, const QString& message) { errors << message; };
+    window = std::make_unique<MainWindow>(o);
+    window->show();
+  }
+
+  std::filesystem::path sample(const std::string& name = "lab", int n = 3) {
+    return test::writeSampleDataset(tmp.path() / name, n);
+  }
+
+  std::filesystem::path broken() {
+    test::writeText(tmp.path() / "broken" / "dataset.yaml", "format: native\nviews: [ {{{ not yaml ::: \n");
+    test::writeText(tmp.path() / "broken" / "snapshots.csv", "id\ns0\n");
+    return tmp.path() / "broken";
+  }
+
+  // Opens and waits until the first (or selected) snapshot is on screen.
+  ::testing::AssertionResult openAndWait(const std::filesystem::path& dir, const QString& select = {}) {
+    QSignalSpy shown(window.get(), &MainWindow::snapshotShown);
+    window->openDataset(q(dir), select);
+    if (!shown.wait(kWaitMs))
+      return ::testing::AssertionFailure() << "no snapshot shown; errors: " << errors.join("; ").toStdString();
+    return ::testing::AssertionSuccess();
+  }
+
+  ::testing::AssertionResult waitForError() {
+    QSignalSpy reported(window.get(), &MainWindow::errorReported);
+    if (!reported.wait(kWaitMs)) return ::testing::AssertionFailure() << "no error reported";
+    return ::testing::AssertionSuccess();
+  }
+};
+
+TEST_F(WindowFixture, StartsEmpty) {
+  EXPECT_EQ(window->windowTitle(), "HomingLab");
+  EXPECT_EQ(window->dataset(), nullptr);
+  EXPECT_TRUE(window->snapshotView()->showingMessage());
+}
+
+TEST_F(WindowFixture, OpensANativeDatasetAndShowsItsFirstSnapshot) {
+  const auto dir = sample();
+  ASSERT_TRUE(openAndWait(dir));
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+  ASSERT_NE(window->dataset(), nullptr);
+  EXPECT_EQ(window->windowTitle(), QString::fromUtf8("HomingLab — sample-lab"));
+  EXPECT_EQ(window->snapshotList()->model()->rowCount(), 3);
+  EXPECT_EQ(window->snapshotList()->currentSnapshot(), 0);
+  SnapshotView* sv = window->snapshotView();
+  EXPECT_FALSE(sv->showingMessage());
+  ASSERT_EQ(sv->viewCount(), 2);
+  const QImage pano = sv->panel(0)->imageView()->image();
+  ASSERT_EQ(pano.size(), QSize(test::kPanoWidth, test::kPanoHeight));
+  // Pixel (10, 5) was written as B = 30, G = 50, R = 0.
+  EXPECT_EQ(qBlue(pano.pixel(10, 5)), 30);
+  EXPECT_EQ(qGreen(pano.pixel(10, 5)), 50);
+  EXPECT_EQ(window->sensorPanel()->value(SensorPanel::kId), "s0");
+  EXPECT_EQ(window->sensorPanel()->value(SensorPanel::kCompass), QString::fromUtf8("30.0°"));
+  EXPECT_EQ(window->recentDatasets().paths().value(0), window->datasetPath());
+  EXPECT_FALSE(window->isLoading());
+}
+
+TEST_F(WindowFixture, SelectsTheRequestedSnapshotAndFollowsTheList) {
+  ASSERT_TRUE(openAndWait(sample(), "s2"));
+  EXPECT_EQ(window->snapshotList()->currentSnapshot(), 2);
+  EXPECT_EQ(window->sensorPanel()->value(SensorPanel::kId), "s2");
+
+  QSignalSpy shown(window.get(), &MainWindow::snapshotShown);
+  window->snapshotList()->selectSnapshot(1);
+  EXPECT_EQ(window->sensorPanel()->value(SensorPanel::kId), "s1");  // immediately, no decoding needed
+  ASSERT_TRUE(shown.wait(kWaitMs));
+  EXPECT_EQ(shown.takeFirst().at(0).toInt(), 1);
+}
+
+TEST_F(WindowFixture, UnknownSelectionIsReportedAndTheFirstIsShown) {
+  ASSERT_TRUE(openAndWait(sample(), "nope"));
+  ASSERT_EQ(errors.size(), 1);
+  EXPECT_TRUE(errors[0].contains("nope"));
+  EXPECT_EQ(window->snapshotList()->currentSnapshot(), 0);
+}
+
+TEST_F(WindowFixture, BrokenDatasetIsReportedNotFatal) {
+  window->openDataset(q(broken()));
+  ASSERT_TRUE(waitForError());
+  ASSERT_EQ(errors.size(), 1);
+  EXPECT_FALSE(errors[0].isEmpty());
+  EXPECT_EQ(window->dataset(), nullptr);
+  EXPECT_EQ(window->windowTitle(), "HomingLab");
+  EXPECT_EQ(window->snapshotList()->model()->rowCount(), 0);
+  EXPECT_FALSE(window->isLoading());
+}
+
+TEST_F(WindowFixture, MissingFolderIsReported) {
+  window->openDataset(q(tmp.path() / "does-not-exist"));
+  ASSERT_TRUE(waitForError());
+  EXPECT_TRUE(errors.value(0).contains("does-not-exist")) << errors.value(0).toStdString();
+}
+
+TEST_F(WindowFixture, AFailedOpenKeepsTheOpenDataset) {
+  ASSERT_TRUE(openAndWait(sample()));
+  window->openDataset(q(broken()));
+  ASSERT_TRUE(waitForError());
+  ASSERT_NE(window->dataset(), nullptr);
+  EXPECT_EQ(window->windowTitle(), QString::fromUtf8("HomingLab — sample-lab"));
+  EXPECT_EQ(window->snapshotList()->model()->rowCount(), 3);
+}
+
+TEST_F(WindowFixture, CorruptImageIsReportedNotFatal) {
+  const auto dir = sample();
+  // Keep the PNG header (so the dataset may still open) but cut the pixel data.
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("s0_", 0) == 0 && e.path().extension() == ".png") {
+      const std::string bytes = test::readText(e.path());
+      test::writeText(e.path(), bytes.substr(0, 40));
+    }
+  }
+  window->openDataset(q(dir));
+  ASSERT_TRUE(waitForError());
+  EXPECT_FALSE(errors.value(0).isEmpty());
+  // Whether the header check or the decoder caught it, nothing of s0 is on screen.
+  EXPECT_TRUE(window->snapshotView()->showingMessage());
+}
+
+TEST_F(WindowFixture, LatestOpenWins) {
+  const auto a = sample("a", 2);
+  const auto b = sample("b", 4);
+  QSignalSpy opened(window.get(), &MainWindow::datasetOpened);
+  window->openDataset(q(a));
+  window->openDataset(q(b));
+  ASSERT_TRUE(opened.wait(kWaitMs));
+  EXPECT_EQ(opened.count(), 1);
+  EXPECT_EQ(window->snapshotList()->model()->rowCount(), 4);
+}
+
+TEST_F(WindowFixture, DroppingAFolderOpensIt) {
+  const auto dir = sample();
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(q(dir))});
+  const QPointF centre(window->width() / 2.0, window->height() / 2.0);
+  QDragEnterEvent enter(centre.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QMimeData text;
+  text.setText("not a folder");
+  QDragEnterEvent refused(centre.toPoint(), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &refused);
+  EXPECT_FALSE(refused.isAccepted());
+  QSignalSpy shown(window.get(), &MainWindow::snapshotShown);
+  QDropEvent drop(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &drop);
+  ASSERT_TRUE(shown.wait(kWaitMs)) << errors.join("; ").toStdString();
+  EXPECT_EQ(window->snapshotList()->model()->rowCount(), 3);
+}
+
+TEST_F(WindowFixture, OpenRecentListsOpenedDatasetsAndPrunesMissingOnes) {
+  const auto a = sample("a", 1);
+  const auto b = sample("b", 1);
+  ASSERT_TRUE(openAndWait(a));
+  ASSERT_TRUE(openAndWait(b));
+  const auto entries = [&] {
+    QStringList paths;
+    emit window->recentMenu()->aboutToShow();
+    for (QAction* act : window->recentMenu()->actions())
+      if (!act->data().toString().isEmpty()) paths << act->data().toString();
+    return paths;
+  };
+  QStringList e = entries();
+  ASSERT_EQ(e.size(), 2);
+  EXPECT_EQ(e[0], q(b));
+  EXPECT_EQ(e[1], q(a));
+  std::filesystem::remove_all(a);
+  e = entries();
+  ASSERT_EQ(e.size(), 1);
+  EXPECT_EQ(e[0], q(b));
+}
+
+TEST_F(WindowFixture, CloseDatasetReturnsToTheStart) {
+  ASSERT_TRUE(openAndWait(sample()));
+  window->closeDataset();
+  EXPECT_EQ(window->dataset(), nullptr);
+  EXPECT_EQ(window->windowTitle(), "HomingLab");
+  EXPECT_TRUE(window->snapshotView()->showingMessage());
+  EXPECT_EQ(window->sensorPanel()->value(SensorPanel::kId), QString::fromUtf8("\u2014"));
+}
+
+}  // namespace
+}  // namespace hl::gui

@@ -1,0 +1,91 @@
+#include "widgets/snapshot_list.h"
+
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLineEdit>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "widgets/snapshot_list_model.h"
+
+namespace hl {
+
+SnapshotList::SnapshotList(QWidget* parent)
+    : QWidget(parent),
+      model_(new SnapshotListModel(this)),
+      proxy_(new QSortFilterProxyModel(this)),
+      filter_(new QLineEdit),
+      table_(new QTableView) {
+  proxy_->setSourceModel(model_);
+  proxy_->setFilterKeyColumn(-1);  // any column
+  proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+
+  filter_->setPlaceholderText(tr("Filter by id, set, …"));
+  filter_->setClearButtonEnabled(true);
+  connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
+
+  table_->setModel(proxy_);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setAlternatingRowColors(true);
+  table_->setWordWrap(false);
+  table_->verticalHeader()->setVisible(false);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+  table_->horizontalHeader()->setHighlightSections(false);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(filter_);
+  layout->addWidget(table_, 1);
+
+  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& cur) {
+    // Filtering can move the current row without changing the snapshot: report changes only.
+    const int index = cur.isValid() ? cur.data(SnapshotListModel::kSnapshotIndexRole).toInt() : -1;
+    if (index == current_) return;
+    current_ = index;
+    emit currentSnapshotChanged(index);
+  });
+}
+
+void SnapshotList::setDataset(std::shared_ptr<const Dataset> dataset) {
+  filter_->clear();
+  bool any_cell = false;
+  if (dataset)
+    for (const auto& s : dataset->snapshots) any_cell = any_cell || s.cell.has_value();
+  model_->setDataset(std::move(dataset));
+  table_->setColumnHidden(SnapshotListModel::Cell, !any_cell);
+  // The last shown column stretches to fill the width; the others fit their contents.
+  const int last = any_cell ? SnapshotListModel::Cell : SnapshotListModel::Heading;
+  for (int c = 0; c < SnapshotListModel::ColumnCount; ++c) {
+    if (c != last) table_->resizeColumnToContents(c);
+    table_->horizontalHeader()->setSectionResizeMode(c, c == last ? QHeaderView::Stretch : QHeaderView::Interactive);
+  }
+  if (current_ != -1) {
+    current_ = -1;
+    emit currentSnapshotChanged(-1);
+  }
+}
+
+int SnapshotList::currentSnapshot() const { return current_; }
+
+bool SnapshotList::selectSnapshot(int index) {
+  if (index < 0 || index >= model_->rowCount()) return false;
+  QModelIndex row = proxy_->mapFromSource(model_->index(index, 0));
+  if (!row.isValid()) {
+    filter_->clear();
+    row = proxy_->mapFromSource(model_->index(index, 0));
+  }
+  table_->selectionModel()->setCurrentIndex(row, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  table_->scrollTo(row);
+  return true;
+}
+
+bool SnapshotList::selectId(const QString& id) { return selectSnapshot(model_->rowOf(id)); }
+
+void SnapshotList::setFilterText(const QString& text) { filter_->setText(text); }
+
+int SnapshotList::visibleCount() const { return proxy_->rowCount(); }
+
+}  // namespace hl
