@@ -5,6 +5,7 @@
 #   ./dev.sh test   install what is missing, build, run the whole test suite (ctest)
 #   ./dev.sh build  install what is missing and build only
 #   ./dev.sh sanitize  build the core and CLI with ASan + UBSan in build-asan and run their tests
+#   ./dev.sh fuzz [S]  build the libFuzzer targets with clang in build-fuzz and run each S seconds (default 20)
 # Safe to run repeatedly: apt runs only when a package is missing.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -72,5 +73,6 @@ case "${1:-}" in
   run) install_missing; build; run_app ;;
   test) shift; install_missing; build; run_tests "$@" ;;
   sanitize) install_missing; sanitize ;;
-  *) echo "usage: ./dev.sh run|test|build|sanitize" >&2; exit 2 ;;
+  fuzz) install_missing; tests/fuzz/run_fuzzers.sh "${2:-20}" ;;
+  *) echo "usage: ./dev.sh run|test|build|sanitize|fuzz" >&2; exit 2 ;;
 esac

@@ -1,6 +1,6 @@
 # The CLI's commands are a library so tests can call them; the executable is main.cpp only.
 hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
-  SOURCES commands.cpp info_command.cpp parse.cpp simulate_command.cpp
+  SOURCES commands.cpp convert_command.cpp info_command.cpp parse.cpp simulate_command.cpp
   DEPS hl_dataset hl_sim CLI11::CLI11)
 
 add_executable(hominglab-cli main.cpp)

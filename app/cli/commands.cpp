@@ -18,6 +18,7 @@ struct Command {
 const Command kCommands[] = {
     {"info", "describe and validate a dataset (exit 0 valid, 2 invalid)", runInfo},
     {"simulate", "render a synthetic dataset (grid, route or listed poses) in a named world", runSimulate},
+    {"convert", "write a dataset of any supported format as a native dataset", runConvert},
 };
 
 void usage(std::ostream& o) {

@@ -6,10 +6,16 @@
 //   int rc = hl::cli::run({"hominglab-cli", "info", "datasets/lab-stereo"}, out, err);
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "dataset/import_options.h"
 #include "jobs/progress.h"
+
+namespace CLI {
+class App;
+}
 
 namespace hl::cli {
 
@@ -30,5 +36,16 @@ int run(const std::vector<std::string>& args, Io io);
 // Subcommands (each parses its own options from the CLI11 app set up in run()).
 int runInfo(const std::vector<std::string>& args, Io io);
 int runSimulate(const std::vector<std::string>& args, Io io);
+int runConvert(const std::vector<std::string>& args, Io io);
+
+// The options of commands that open a dataset (--format, --spacing, ...), bound to one struct.
+struct LoadFlags {
+  std::string format = "auto";
+  std::optional<double> spacing, depth_scale, baseline;
+  double max_gap = 0.02;
+  std::string intrinsics, imu_axes;
+  LoadOptions options() const;  // throws CLI::ValidationError for a malformed --intrinsics
+};
+void addLoadOptions(CLI::App& app, LoadFlags& flags);
 
 }  // namespace hl::cli

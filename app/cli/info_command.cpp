@@ -93,19 +93,23 @@ int runInfo(const std::vector<std::string>& args, Io io) {
       "Describe a dataset and validate it: every file is checked and every image decoded.\n"
       "Exit 0 if valid, 2 if invalid (the reasons name file, line and field)."};
   app.name(args.empty() ? "info" : args[0]);
-  std::string path, format = "auto";
+  std::string path;
+  LoadFlags flags;
   bool quick = false, table = false;
   app.add_option("DATASET", path, "dataset folder")->required();
-  app.add_option("--format", format, "force a format instead of detecting it")->capture_default_str();
+  addLoadOptions(app, flags);
   app.add_flag("--quick", quick, "check files and headers only, do not decode every image");
   app.add_flag("--table", table, "also print one row per snapshot (pose, IMU, compass, nearest sonar)");
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
   Dataset ds;
   try {
-    ds = loadDataset(path, format);
+    ds = loadDataset(path, flags.options());
   } catch (const DatasetError& e) {
     io.err << "invalid: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const CLI::ValidationError& e) {
+    io.err << app.get_name() << ": " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     io.err << "error: " << e.what() << "\n";

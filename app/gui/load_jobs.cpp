@@ -23,11 +23,11 @@ QString currentExceptionMessage() {
 
 }  // namespace
 
-DatasetJobResult loadDatasetJob(const QString& path) {
+DatasetJobResult loadDatasetJob(const QString& path, const LoadOptions& options) {
   DatasetJobResult r;
   r.path = path;
   try {
-    r.dataset = std::make_shared<const Dataset>(loadDataset(path.toStdString()));
+    r.dataset = std::make_shared<const Dataset>(loadDataset(path.toStdString(), options));
   } catch (...) {
     r.error = currentExceptionMessage();
   }

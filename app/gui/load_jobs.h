@@ -17,6 +17,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "dataset/dataset.h"
+#include "dataset/import_options.h"
 #include "dataset/view.h"
 
 namespace hl::gui {
@@ -34,7 +35,7 @@ struct ViewsJobResult {
   QString error;
 };
 
-DatasetJobResult loadDatasetJob(const QString& path);
+DatasetJobResult loadDatasetJob(const QString& path, const LoadOptions& options = {});
 ViewsJobResult loadViewsJob(std::shared_ptr<const Dataset> dataset, int snapshot);
 
 // Runs `work` on Qt's thread pool and then `done(result)` on `context`'s thread. If `context`

@@ -57,6 +57,6 @@ int main(int argc, char** argv) {
   hl::gui::MainWindow window(options);
   if (screenshot) new hl::gui::ScreenshotOnReady(&window, cl.screenshot, !cl.dataset.isEmpty());
   window.show();
-  if (!cl.dataset.isEmpty()) window.openDataset(cl.dataset, cl.select);
+  if (!cl.dataset.isEmpty()) window.openDataset(cl.dataset, cl.select, cl.load);
   return QApplication::exec();
 }

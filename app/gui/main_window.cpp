@@ -158,13 +158,13 @@ void MainWindow::chooseDataset() {
   openDataset(dir);
 }
 
-void MainWindow::openDataset(const QString& path, const QString& select_id) {
+void MainWindow::openDataset(const QString& path, const QString& select_id, const LoadOptions& options) {
   const int request = ++dataset_request_;
   ++loading_dataset_;
   busy_->setVisible(true);
   statusBar()->showMessage(tr("Opening %1…").arg(path));
   runInBackground(
-      this, [path] { return loadDatasetJob(path); },
+      this, [path, options] { return loadDatasetJob(path, options); },
       [this, request, select_id](const DatasetJobResult& r) {
         busy_->setVisible(--loading_dataset_ > 0);
         if (request == dataset_request_) datasetLoaded(r, select_id);  // else a newer open superseded it

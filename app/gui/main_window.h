@@ -16,6 +16,7 @@
 #include <QString>
 
 #include "dataset/dataset.h"
+#include "dataset/import_options.h"
 #include "recent_datasets.h"
 
 class QLabel;
@@ -52,7 +53,8 @@ class MainWindow : public QMainWindow {
 
   // Starts loading in the background; `select_id` (if given) is selected once it is open.
   // On failure the error is reported and the current dataset, if any, stays open.
-  void openDataset(const QString& path, const QString& select_id = {});
+  // `options` force a format or give what the folder does not say (intrinsics, spacing...).
+  void openDataset(const QString& path, const QString& select_id = {}, const LoadOptions& options = {});
   void closeDataset();
 
   const Dataset* dataset() const { return dataset_.get(); }

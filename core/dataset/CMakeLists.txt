@@ -1,8 +1,26 @@
+# calib3d: the stereo-pair importer computes depth with OpenCV's semi-global block matcher.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 hominglab_add_library(hl_dataset
   SOURCES
     csv.cpp
     dataset.cpp
     image_io.cpp
+    import_bielefeld.cpp
+    import_bob.cpp
+    import_camera_pose.cpp
+    import_convert.cpp
+    import_euroc.cpp
+    import_imu.cpp
+    import_omni.cpp
+    import_opencv_yaml.cpp
+    import_pan_stack.cpp
+    import_pattern.cpp
+    import_registry.cpp
+    import_rgbd_poses.cpp
+    import_side_yaml.cpp
+    import_stereo.cpp
+    import_text.cpp
+    import_tum.cpp
     load.cpp
     native_csv.cpp
     native_reader.cpp
@@ -13,4 +31,4 @@ hominglab_add_library(hl_dataset
     view_spec.cpp
     yaml_util.cpp
   DEPS hl_geometry hl_jobs opencv_core opencv_imgproc opencv_imgcodecs
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS yaml-cpp opencv_calib3d)

@@ -1,8 +1,12 @@
 #include "dataset/load.h"
 
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
 #include "dataset/errors.h"
 #include "dataset/image_io.h"
-#include "dataset/native_format.h"
+#include "dataset/import_registry.h"
 #include "dataset/safe_path.h"
 
 namespace hl {
@@ -13,82 +17,137 @@ namespace {
 
 std::string sizeText(int w, int h) { return std::to_string(w) + " x " + std::to_string(h); }
 
-// Every referenced file exists inside the folder and its header agrees with the view spec.
-void checkFiles(const Dataset& ds) {
-  for (const Snapshot& s : ds.snapshots) {
-    if (s.views.size() != ds.views.size())
-      throw DatasetError(ds.table, s.line, "", "snapshot '" + s.id + "' does not list a file for every view");
-    for (size_t i = 0; i < ds.views.size(); ++i) {
-      const ViewSpec& spec = ds.views[i];
-      const cv::Size want = spec.imageSize();
-      const fs::path img = resolveInside(ds.root, s.views[i].image, ds.table, s.line, spec.name + "_image");
-      ImageHeader h;
-      try {
-        h = probeImage(img);
-      } catch (const DatasetError& e) {
-        throw DatasetError(ds.table, s.line, spec.name + "_image", e.what());
-      }
-      if (h.width != want.width || h.height != want.height)
-        throw DatasetError(ds.table, s.line, spec.name + "_image",
-                           img.string() + " is " + sizeText(h.width, h.height) + ", view '" + spec.name + "' needs " +
-                               sizeText(want.width, want.height));
-      if (!spec.has_depth()) continue;
-      const fs::path dep = resolveInside(ds.root, s.views[i].depth, ds.table, s.line, spec.name + "_depth");
-      try {
-        h = probeImage(dep);
-      } catch (const DatasetError& e) {
-        throw DatasetError(ds.table, s.line, spec.name + "_depth", e.what());
-      }
-      if (h.width != want.width || h.height != want.height)
-        throw DatasetError(ds.table, s.line, spec.name + "_depth",
-                           dep.string() + " is " + sizeText(h.width, h.height) + ", its image is " +
-                               sizeText(want.width, want.height));
-      if (h.bit_depth != 16 || h.channels != 1)
-        throw DatasetError(ds.table, s.line, spec.name + "_depth",
-                           dep.string() + " must be a 16-bit single-channel image, it is " +
-                               std::to_string(h.bit_depth) + "-bit with " + std::to_string(h.channels) + " channel(s)");
-    }
-  }
-}
-
 }  // namespace
 
-std::vector<std::string> datasetFormats() { return {"native"}; }
+std::vector<std::string> splitFileList(const std::string& s) {
+  std::vector<std::string> out;
+  size_t b = 0;
+  while (true) {
+    const size_t e = s.find(kFileListSeparator, b);
+    out.push_back(s.substr(b, e == std::string::npos ? std::string::npos : e - b));
+    if (e == std::string::npos) break;
+    b = e + 1;
+  }
+  return out;
+}
+
+// The referenced file exists inside the folder and its header agrees with the view spec.
+void checkPlainView(const Dataset& ds, const Snapshot& s, size_t i) {
+  const ViewSpec& spec = ds.views[i];
+  const cv::Size want = spec.imageSize();
+  const fs::path img = resolveInside(ds.root, s.views[i].image, ds.table, s.line, spec.name + "_image");
+  ImageHeader h;
+  try {
+    h = probeImage(img);
+  } catch (const DatasetError& e) {
+    throw DatasetError(ds.table, s.line, spec.name + "_image", e.what());
+  }
+  if (h.width != want.width || h.height != want.height)
+    throw DatasetError(ds.table, s.line, spec.name + "_image",
+                       img.string() + " is " + sizeText(h.width, h.height) + ", view '" + spec.name + "' needs " +
+                           sizeText(want.width, want.height));
+  if (!spec.has_depth()) return;
+  const fs::path dep = resolveInside(ds.root, s.views[i].depth, ds.table, s.line, spec.name + "_depth");
+  try {
+    h = probeImage(dep);
+  } catch (const DatasetError& e) {
+    throw DatasetError(ds.table, s.line, spec.name + "_depth", e.what());
+  }
+  if (h.width != want.width || h.height != want.height)
+    throw DatasetError(
+        ds.table, s.line, spec.name + "_depth",
+        dep.string() + " is " + sizeText(h.width, h.height) + ", its image is " + sizeText(want.width, want.height));
+  if (h.bit_depth != 16 || h.channels != 1)
+    throw DatasetError(ds.table, s.line, spec.name + "_depth",
+                       dep.string() + " must be a 16-bit single-channel image, it is " + std::to_string(h.bit_depth) +
+                           "-bit with " + std::to_string(h.channels) + " channel(s)");
+}
+
+View loadPlainView(const Dataset& ds, const Snapshot& s, size_t i) {
+  const ViewSpec& spec = ds.views[i];
+  View v;
+  v.spec = spec;
+  const fs::path img = resolveInside(ds.root, s.views[i].image, ds.table, s.line, spec.name + "_image");
+  v.image = readImage(img);
+  if (v.image.size() != spec.imageSize())
+    throw DatasetError(img, 0, "size",
+                       "image is " + sizeText(v.image.cols, v.image.rows) + ", view '" + spec.name + "' needs " +
+                           sizeText(spec.imageSize().width, spec.imageSize().height));
+  if (spec.has_depth()) {
+    const fs::path dep = resolveInside(ds.root, s.views[i].depth, ds.table, s.line, spec.name + "_depth");
+    v.depth = readDepth(dep, spec.depth, spec.imageSize());
+  }
+  return v;
+}
+
+std::vector<std::string> datasetFormats() {
+  std::vector<std::string> out;
+  for (const auto& i : importers()) out.push_back(i.name);
+  return out;
+}
+
+std::string detectFormat(const fs::path& path) {
+  for (const auto& i : importers())
+    if (i.detect(path)) return i.name;
+  return "";
+}
 
 Dataset loadDataset(const fs::path& path, const std::string& format) {
+  LoadOptions o;
+  o.format = format;
+  return loadDataset(path, o);
+}
+
+Dataset loadDataset(const fs::path& path, const LoadOptions& opt) {
+  if (const std::string p = opt.check(); !p.empty()) throw DatasetError(path, 0, "options", p);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw DatasetError(path, 0, "", "does not exist");
   if (!fs::is_directory(path, ec)) throw DatasetError(path, 0, "", "is not a folder; a dataset is a folder");
-  Dataset ds;
-  if (format == "native" || ((format.empty() || format == "auto") && isNativeDataset(path))) {
-    ds = loadNativeDataset(path);
-  } else if (format.empty() || format == "auto") {
-    throw DatasetError(path, 0, "", "no supported dataset found here (expected dataset.yaml of the native format)");
+  const Importer* imp = nullptr;
+  if (opt.format.empty() || opt.format == "auto") {
+    for (const auto& i : importers())
+      if (i.detect(path)) {
+        imp = &i;
+        break;
+      }
+    if (!imp) {
+      std::string list;
+      for (const auto& f : datasetFormats()) list += (list.empty() ? "" : ", ") + f;
+      throw DatasetError(
+          path, 0, "",
+          "no supported dataset found here (formats: " + list + "; the native format has dataset.yaml; see --format)");
+    }
   } else {
-    throw DatasetError(path, 0, "--format", "unknown format '" + format + "'");
+    imp = findImporter(opt.format);
+    if (!imp) {
+      std::string list;
+      for (const auto& f : datasetFormats()) list += (list.empty() ? "" : ", ") + f;
+      throw DatasetError(path, 0, "--format", "unknown format '" + opt.format + "' (known: " + list + ")");
+    }
   }
-  checkFiles(ds);
+  Dataset ds = imp->load(path, opt);
+  ds.format = imp->name;
+  if (ds.root.empty()) ds.root = path;
+  if (ds.snapshots.empty())
+    throw DatasetError(ds.table.empty() ? path : ds.table, 0, "", "the dataset has no snapshots");
+  for (const auto& v : ds.views)
+    if (const std::string p = v.check(); !p.empty()) throw DatasetError(ds.table, 0, v.name, p);
+  for (const Snapshot& s : ds.snapshots)
+    if (s.views.size() != ds.views.size())
+      throw DatasetError(ds.table, s.line, "", "snapshot '" + s.id + "' does not list a file for every view");
+  if (imp->checkFiles) {
+    imp->checkFiles(ds);
+  } else {
+    for (const Snapshot& s : ds.snapshots)
+      for (size_t i = 0; i < ds.views.size(); ++i) checkPlainView(ds, s, i);
+  }
   return ds;
 }
 
 std::vector<View> loadViews(const Dataset& ds, const Snapshot& s) {
+  if (const Importer* imp = findImporter(ds.format); imp && imp->decode) return imp->decode(ds, s);
   std::vector<View> out;
-  for (size_t i = 0; i < ds.views.size() && i < s.views.size(); ++i) {
-    const ViewSpec& spec = ds.views[i];
-    View v;
-    v.spec = spec;
-    const fs::path img = resolveInside(ds.root, s.views[i].image, ds.table, s.line, spec.name + "_image");
-    v.image = readImage(img);
-    if (v.image.size() != spec.imageSize())
-      throw DatasetError(img, 0, "size",
-                         "image is " + sizeText(v.image.cols, v.image.rows) + ", view '" + spec.name + "' needs " +
-                             sizeText(spec.imageSize().width, spec.imageSize().height));
-    if (spec.has_depth()) {
-      const fs::path dep = resolveInside(ds.root, s.views[i].depth, ds.table, s.line, spec.name + "_depth");
-      v.depth = readDepth(dep, spec.depth, spec.imageSize());
-    }
-    out.push_back(std::move(v));
-  }
+  for (size_t i = 0; i < ds.views.size() && i < s.views.size(); ++i) out.push_back(loadPlainView(ds, s, i));
   return out;
 }
 
@@ -99,13 +158,39 @@ ValidationReport validateDataset(const Dataset& ds, const JobContext& ctx) {
     ctx.throwIfCancelled();
     try {
       const auto views = loadViews(ds, ds.snapshots[i]);
-      for (const auto& v : views) r.images_checked += v.depth.empty() ? 1 : 2;
+      for (const auto& v : views) {
+        r.images_checked += v.depth.empty() ? 1 : 2;
+        // Importers compute some depth maps; none may leak NaN or negative values.
+        if (!v.depth.empty()) {
+          cv::Mat bad = (v.depth != v.depth) | (v.depth < 0);
+          if (cv::countNonZero(bad) > 0)
+            r.errors.push_back(ds.table.string() + ": snapshot '" + ds.snapshots[i].id + "' view '" + v.spec.name +
+                               "': depth has NaN or negative values");
+        }
+      }
     } catch (const std::exception& e) {
       r.errors.push_back(e.what());
     }
     ctx.report(double(i + 1) / double(n), "checking images");
   }
   return r;
+}
+
+std::string LoadOptions::check() const {
+  if (spacing_m && !(*spacing_m > 0 && std::isfinite(*spacing_m)))
+    return "--spacing must be a positive number of metres";
+  if (intrinsics) {
+    const auto& k = *intrinsics;
+    if (!(k.fx > 0) || !(k.fy > 0) || !std::isfinite(k.fx) || !std::isfinite(k.fy) || !std::isfinite(k.cx) ||
+        !std::isfinite(k.cy))
+      return "--intrinsics needs positive fx, fy and finite cx, cy";
+  }
+  if (depth_scale_m && !(*depth_scale_m > 0 && std::isfinite(*depth_scale_m)))
+    return "--depth-scale must be a positive number of metres per unit";
+  if (baseline_m && !(*baseline_m > 0 && std::isfinite(*baseline_m)))
+    return "--baseline must be a positive number of metres";
+  if (!(max_time_gap_s > 0) || !std::isfinite(max_time_gap_s)) return "--max-gap must be a positive number of seconds";
+  return "";
 }
 
 }  // namespace hl

@@ -2,6 +2,8 @@
 // Opening datasets of any supported format, and decoding one snapshot's images.
 //
 //   hl::Dataset ds = hl::loadDataset("datasets/lab-stereo");     // auto-detects the format
+//   hl::LoadOptions o;  o.format = "bielefeld";  o.spacing_m = 0.3;
+//   hl::Dataset grid = hl::loadDataset("vardy/original", o);     // forced format, with options
 //   std::vector<hl::View> views = hl::loadViews(ds, ds.snapshots.front());
 //   hl::ValidationReport r = hl::validateDataset(ds);            // decodes every image
 
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "dataset/dataset.h"
+#include "dataset/import_options.h"
 #include "dataset/view.h"
 #include "jobs/progress.h"
 
@@ -17,11 +20,14 @@ namespace hl {
 
 // Reads metadata and the snapshot table; checks that every referenced file exists inside
 // the dataset folder and that image headers agree with the view specs. Throws DatasetError.
-// `format` "" or "auto" detects; "native" forces the native reader.
+// Never writes to the folder. `format` "" or "auto" detects; any name of datasetFormats() forces it.
 Dataset loadDataset(const std::filesystem::path& path, const std::string& format = "auto");
+Dataset loadDataset(const std::filesystem::path& path, const LoadOptions& options);
 
-// The format names loadDataset accepts (besides "auto").
+// The format names loadDataset accepts (besides "auto"), in detection order.
 std::vector<std::string> datasetFormats();
+// The format auto-detection picks for a folder, or "" when none fits.
+std::string detectFormat(const std::filesystem::path& path);
 
 // Decodes the images of one snapshot (one View per dataset view). Throws DatasetError
 // naming the file when an image is corrupt, of the wrong size or type, or its depth is invalid.

@@ -129,7 +129,9 @@ ViewSpec parseView(const YamlCtx& y, const YAML::Node& n, const std::string& f) 
 
 }  // namespace
 
-Dataset parseNativeYaml(const std::string& text, const std::filesystem::path& file) {
+namespace {
+
+Dataset parseYaml(const std::string& text, const std::filesystem::path& file) {
   const YamlCtx y{file};
   const YAML::Node root = y.parse(text);
   if (!root.IsMap()) throw DatasetError(file, 1, "", "expected a YAML mapping at the top level");
@@ -185,6 +187,18 @@ Dataset parseNativeYaml(const std::string& text, const std::filesystem::path& fi
     ds.views.push_back(std::move(v));
   }
   return ds;
+}
+
+}  // namespace
+
+// yaml-cpp throws its own exceptions for some shapes (a key looked up in a scalar, e.g.
+// "mount: 5"); they become DatasetError like every other problem (found by fuzzing).
+Dataset parseNativeYaml(const std::string& text, const std::filesystem::path& file) {
+  try {
+    return parseYaml(text, file);
+  } catch (const YAML::Exception& e) {
+    throw DatasetError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+  }
 }
 
 namespace {

@@ -2,3 +2,8 @@
 add_executable(hominglab_bench_sim sim_bench.cpp)
 target_link_libraries(hominglab_bench_sim PRIVATE hl_sim benchmark::benchmark)
 hominglab_warnings(hominglab_bench_sim)
+
+# Homing methods: time per call at 25, 100 and 1000 correspondences; PredSearchEDA/gradient ratio.
+add_executable(hominglab_bench_homing homing_bench.cpp)
+target_link_libraries(hominglab_bench_homing PRIVATE hl_homing benchmark::benchmark)
+hominglab_warnings(hominglab_bench_homing)

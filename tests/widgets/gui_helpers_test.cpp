@@ -91,6 +91,19 @@ TEST(CommandLine, DatasetSelectAndScreenshot) {
   EXPECT_FALSE(cl.help);
 }
 
+TEST(CommandLine, LoadOptionsReachLoadDataset) {
+  const CommandLine cl = parseCommandLine({"hominglab", "pair", "--format", "stereo-pair", "--intrinsics",
+                                           "718.856,718.856,607.1928,185.2157", "--baseline", "0.573"});
+  ASSERT_TRUE(cl.error.isEmpty()) << cl.error.toStdString();
+  EXPECT_EQ(cl.load.format, "stereo-pair");
+  ASSERT_TRUE(cl.load.intrinsics.has_value());
+  EXPECT_DOUBLE_EQ(cl.load.intrinsics->cx, 607.1928);
+  EXPECT_DOUBLE_EQ(*cl.load.baseline_m, 0.573);
+  EXPECT_FALSE(parseCommandLine({"hominglab", "d", "--baseline", "far"}).error.isEmpty());
+  EXPECT_FALSE(parseCommandLine({"hominglab", "d", "--intrinsics", "1,2,3"}).error.isEmpty());
+  EXPECT_FALSE(parseCommandLine({"hominglab", "d", "--format", "no-such-format"}).error.isEmpty());
+}
+
 TEST(CommandLine, NothingIsFine) {
   const CommandLine cl = parseCommandLine({"hominglab"});
   EXPECT_TRUE(cl.error.isEmpty());

@@ -1,0 +1,33 @@
+#pragma once
+// Options of loadDataset that importers need when a recording does not say everything
+// itself (COLMAP style: a plain struct, each field with its default and a comment, and a
+// check()). Side files in the dataset folder give the same facts; an option set here wins.
+//
+//   hl::LoadOptions o;
+//   o.format = "bielefeld";
+//   o.spacing_m = 0.3;
+//   hl::Dataset ds = hl::loadDataset("vardy/original", o);
+
+#include <optional>
+#include <string>
+
+namespace hl {
+
+struct LoadIntrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // px
+};
+
+struct LoadOptions {
+  std::string format = "auto";               // "auto" detects; else one of datasetFormats()
+  std::optional<double> spacing_m;           // bielefeld: grid cell spacing (else grid.yaml)
+  std::optional<LoadIntrinsics> intrinsics;  // rgbd-poses, tum-rgbd, stereo-pair (else camera.yaml/stereo.yaml)
+  std::optional<double> depth_scale_m;       // rgbd-poses, tum-rgbd: metres per depth unit
+  std::optional<double> baseline_m;          // stereo-pair: distance between the cameras
+  double max_time_gap_s = 0.02;              // tum-rgbd, euroc: largest gap when associating by time
+  std::string imu_axes;                      // tum-rgbd, euroc: sensor axes giving robot x,y,z, e.g. "z,-x,-y"
+
+  // Empty if consistent, otherwise what is wrong (naming the option).
+  std::string check() const;
+};
+
+}  // namespace hl

@@ -1,0 +1,92 @@
+#include "dataset/import_rgbd_poses.h"
+
+#include "dataset/errors.h"
+#include "dataset/image_io.h"
+#include "dataset/import_side_yaml.h"
+#include "dataset/import_text.h"
+
+namespace hl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+RgbdCamera readCamera(const fs::path& dir, const LoadOptions& opt, RgbdCamera cam) {
+  std::error_code ec;
+  const fs::path side = dir / "camera.yaml";
+  if (fs::exists(side, ec)) {
+    const YamlCtx y{side};
+    const YAML::Node root = readSideYaml(y);
+    if (root["intrinsics"]) {
+      const PinholeIntrinsics k = sideIntrinsics(y, root["intrinsics"], "intrinsics", false);
+      cam.k = {k.fx, k.fy, k.cx, k.cy};
+    }
+    if (root["depth_scale_m"]) cam.depth_scale_m = positive(y, root["depth_scale_m"], "depth_scale_m");
+    if (root["world"]) {
+      const std::string w = y.text(root["world"], "world");
+      if (w != "y-down" && w != "z-up") y.fail(root["world"], "world", "expected y-down or z-up, got '" + w + "'");
+      cam.world = w == "z-up" ? PoseWorld::ZUp : PoseWorld::YDown;
+    }
+  }
+  if (opt.intrinsics) cam.k = *opt.intrinsics;
+  if (opt.depth_scale_m) cam.depth_scale_m = *opt.depth_scale_m;
+  return cam;
+}
+
+}  // namespace
+
+RgbdCamera readRgbdCamera(const fs::path& dir, const LoadOptions& opt, RgbdCamera cam) {
+  return catchYaml(YamlCtx{dir / "camera.yaml"}, [&] { return readCamera(dir, opt, cam); });
+}
+
+bool isRgbdPosesDataset(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "pose.txt", ec) && fs::is_directory(dir / "color", ec) &&
+         fs::is_directory(dir / "depth", ec);
+}
+
+Dataset loadRgbdPosesDataset(const fs::path& dir, const LoadOptions& opt) {
+  const fs::path pose_file = dir / "pose.txt";
+  const auto rows = parsePoseRows(readTextFile(pose_file), pose_file, false);
+  if (rows.empty()) throw DatasetError(pose_file, 0, "", "the pose file has no poses");
+  const RgbdCamera cam = readRgbdCamera(dir, opt, RgbdCamera{{518.0, 519.0, 325.5, 253.5}, 0.001, PoseWorld::YDown});
+  Dataset ds;
+  ds.root = dir;
+  ds.table = pose_file;
+  const std::string folder = fs::absolute(dir).lexically_normal().filename().string();
+  ds.name = folder.empty() ? "rgbd" : folder;
+  ds.description = "RGB-D frames with a pose file";
+  const fs::path first = dir / "color" / "1.png";
+  ImageHeader h;
+  try {
+    h = probeImage(first);
+  } catch (const DatasetError& e) {
+    throw DatasetError(first, 0, e.field(), e.message());
+  }
+  PinholeIntrinsics k;
+  k.width = h.width;
+  k.height = h.height;
+  k.fx = cam.k.fx;
+  k.fy = cam.k.fy;
+  k.cx = cam.k.cx;
+  k.cy = cam.k.cy;
+  ViewSpec v = ViewSpec::makePinhole("rgbd", ViewKind::Rgbd, k);
+  v.depth.scale = cam.depth_scale_m;
+  ds.views.push_back(v);
+  std::error_code ec;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::string n = std::to_string(i + 1);
+    Snapshot s;
+    s.id = "f_" + n;
+    s.set = ds.name;
+    s.line = rows[i].line;
+    s.ground_truth = robotPoseFromCamera(rows[i].q, rows[i].t, cam.world);
+    const std::string depth =
+        fs::exists(dir / "depth" / (n + ".pgm"), ec) ? "depth/" + n + ".pgm" : "depth/" + n + ".png";
+    s.views.push_back({"color/" + n + ".png", depth});
+    ds.snapshots.push_back(std::move(s));
+  }
+  return ds;
+}
+
+}  // namespace hl

@@ -1,0 +1,34 @@
+#pragma once
+// RGB-D frames with a pose file: color/N.png, depth/N.pgm (or depth/N.png), 16-bit, and
+// pose.txt with one "tx ty tz qx qy qz qw" line per frame N = 1, 2, ... (camera-to-world,
+// quaternion w last). Optional side file camera.yaml (options win over it):
+//
+//   intrinsics: {fx: 518.0, fy: 519.0, cx: 325.5, cy: 253.5}   # default: these (the sample's Kinect)
+//   depth_scale_m: 0.001                                       # default 0.001 (millimetres)
+//   world: y-down        # pose.txt's world frame: y-down (camera-style, default) or z-up
+//
+// Poses map to robot poses as import_camera_pose.h says; the frames form one route set named
+// after the folder, ids f_1, f_2, ...
+//
+//   hl::Dataset ds = hl::loadDataset("../shared/datasets/rgbd-office-5");
+
+#include <filesystem>
+
+#include "dataset/dataset.h"
+#include "dataset/import_camera_pose.h"
+#include "dataset/import_options.h"
+
+namespace hl {
+
+// Intrinsics, depth scale and world convention from camera.yaml (if present) and options.
+struct RgbdCamera {
+  LoadIntrinsics k;
+  double depth_scale_m = 0.001;
+  PoseWorld world = PoseWorld::YDown;
+};
+RgbdCamera readRgbdCamera(const std::filesystem::path& dir, const LoadOptions& opt, RgbdCamera defaults);
+
+bool isRgbdPosesDataset(const std::filesystem::path& dir);
+Dataset loadRgbdPosesDataset(const std::filesystem::path& dir, const LoadOptions& options);
+
+}  // namespace hl

@@ -1,0 +1,44 @@
+#pragma once
+// Everything a homing method may use besides the matches: IMU tilt and compass of both
+// views, the current sonar ranges, the previous step's distance (RHSV's near-filter
+// schedule) and, for seed 001's EKF, the tracked frames since the matches were made.
+//
+//   hl::HomingInput in;
+//   in.matches = correspondences;
+//   in.home_tilt = home_snapshot.imu;  in.current_tilt = current_snapshot.imu;
+//   in.home_compass = home_snapshot.compass;  in.current_compass = current_snapshot.compass;
+//   in.step = 3;  in.previous_distance = last.distance;
+//   hl::HomingVector v = method->compute(in);
+
+#include <optional>
+#include <vector>
+
+#include "dataset/dataset.h"
+#include "dataset/snapshot.h"
+#include "geometry/rotation.h"
+#include "homing/correspondence.h"
+
+namespace hl {
+
+// One frame of KLT tracking after the wide-baseline match (seed 001 section II-B): the
+// bearing of each correspondence in this frame, std::nullopt once tracking has lost it.
+struct TrackedFrame {
+  double dt = 0.0;                              // s since the previous frame (or the matched view)
+  double turn_rate = 0.0;                       // rad/s, commanded turn (known control input)
+  std::vector<std::optional<double>> bearings;  // parallel to HomingInput::matches
+};
+
+struct HomingInput {
+  std::vector<Correspondence> matches;
+  std::optional<Tilt> home_tilt;          // rad, IMU at home (p_level = Ry(pitch) Rx(roll) p)
+  std::optional<Tilt> current_tilt;       // rad, IMU now
+  std::optional<double> home_compass;     // rad, measured heading at home, CCW from world X
+  std::optional<double> current_compass;  // rad, measured heading now
+  std::optional<SonarRanges> sonar;       // m, current sonar ranges
+  SonarConfig sonar_config = SonarConfig::pioneer3at();
+  std::optional<double> previous_distance;  // m, previous step's distance estimate
+  int step = 0;                             // homing step, 0 = first
+  std::vector<TrackedFrame> track;          // frames after the current view (goedeme-ekf)
+};
+
+}  // namespace hl

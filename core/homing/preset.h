@@ -1,0 +1,34 @@
+#pragma once
+// Option presets: small YAML files that set fields of HomingOptions (resources/presets/).
+//
+//   hl::HomingOptions o = hl::loadPreset("resources/presets/table-4.1.yaml");
+//   hl::applyPreset(user_file, o);            // later files override earlier ones
+//
+// Format (version 1):
+//   format: hominglab-preset
+//   version: 1
+//   name: table-4.1
+//   description: free text
+//   hsv:                  # one section per method (gradient: all grad-* methods)
+//     tol_deg: 15         # keys ending _deg are degrees, _m metres; others plain numbers,
+//     g_a: 0.9            # integers, booleans or names (stop_rule: both-within | paper)
+// Unknown sections or keys, wrong types and values the options' check() rejects throw
+// hl::DatasetError naming the file, the line and the field (e.g. "rhsv.g_c").
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "homing/homing_options.h"
+
+namespace hl {
+
+void applyPreset(const std::filesystem::path& file, HomingOptions& options);
+HomingOptions loadPreset(const std::filesystem::path& file);  // applied to the defaults
+// Same, from text; `file` only names the source in errors.
+void applyPresetText(const std::string& text, const std::filesystem::path& file, HomingOptions& options);
+
+// "section.key" of every field a preset may set (documentation, tests, GUI forms).
+std::vector<std::string> presetKeys();
+
+}  // namespace hl

@@ -1,0 +1,42 @@
+#pragma once
+// `rigid`: planar rigid motion (x, y, theta) between the home and current 3D point sets,
+// by RANSAC over pairs plus a least-squares fit on the inliers, in the gravity-levelled
+// frame (both views levelled by their IMU tilt when given). Not from the seeds
+// (ALGORITHMS.md section 6): the best a depth-based method can do with perfect matches,
+// the reference HSV/RHSV are measured against.
+//
+//   hl::RigidMethod rigid;
+//   hl::HomingVector v = rigid.compute(input);   // direction, metric distance, heading change
+//
+// Fit c_i ~ R(psi) h_i + t: t is the home position in the current frame, psi the heading
+// change (theta_home - theta_current).
+
+#include <string>
+
+#include "homing/homing_method.h"
+#include "homing/rigid_fit.h"
+
+namespace hl {
+
+struct RigidOptions {
+  RigidRansacOptions ransac;  // 200 samples, 0.1 m + 3 % of range, fixed seed
+  bool level = true;          // level both views by their IMU tilt
+  int min_matches = 3;        // fewer usable matches -> too-few-matches
+  int min_inliers = 3;        // fewer inliers -> degenerate
+  std::string check() const;  // empty if valid, else what is wrong
+};
+
+class RigidMethod : public HomingMethod {
+ public:
+  explicit RigidMethod(RigidOptions o = {}) : o_(std::move(o)) {}
+  std::string name() const override { return "rigid"; }
+  const RigidOptions& options() const { return o_; }
+
+ protected:
+  HomingVector run(const HomingInput& input) const override;
+
+ private:
+  RigidOptions o_;
+};
+
+}  // namespace hl

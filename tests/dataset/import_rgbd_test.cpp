@@ -1,0 +1,145 @@
+// RGB-D frames with poses (the real rgbd-office-5 sample and written ones), TUM RGB-D and
+// EuRoC IMU files, and the frame conventions behind them.
+#include <gtest/gtest.h>
+
+#include "dataset/errors.h"
+#include "dataset/import_camera_pose.h"
+#include "dataset/import_imu.h"
+#include "dataset/import_tum.h"
+#include "dataset/load.h"
+#include "geometry/angles.h"
+#include "import_fixtures.h"
+#include "testing.h"
+
+namespace hl {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(CameraPose, LevelForwardCameraIsZeroHeadingAndTilt) {
+  // Y-down world, identity rotation: the camera looks along the world's forward axis.
+  Pose p = robotPoseFromCamera(Eigen::Quaterniond::Identity(), {1, -2, 3}, PoseWorld::YDown);
+  EXPECT_NEAR(p.heading, 0, 1e-12);
+  EXPECT_NEAR(p.tilt.roll, 0, 1e-12);
+  EXPECT_NEAR(p.tilt.pitch, 0, 1e-12);
+  EXPECT_NEAR(p.x, 3, 1e-12);   // forward
+  EXPECT_NEAR(p.y, -1, 1e-12);  // camera x right -> robot y left
+  EXPECT_NEAR(p.z, 2, 1e-12);   // camera y down -> up
+  // Turning left (about the camera's -y, which is world up) is positive heading.
+  const Eigen::Quaterniond left(Eigen::AngleAxisd(deg2rad(30), -Eigen::Vector3d::UnitY()));
+  EXPECT_NEAR(robotPoseFromCamera(left, {0, 0, 0}, PoseWorld::YDown).heading, deg2rad(30), 1e-12);
+  // Nose down: about the camera's x axis by -10 degrees the optical axis gains +y (down).
+  const Eigen::Quaterniond down(Eigen::AngleAxisd(deg2rad(-10), Eigen::Vector3d::UnitX()));
+  p = robotPoseFromCamera(down, {0, 0, 0}, PoseWorld::YDown);
+  EXPECT_NEAR(p.tilt.pitch, deg2rad(10), 1e-12);
+  EXPECT_NEAR(p.tilt.roll, 0, 1e-12);
+}
+
+TEST(Imu, TiltFromAccelerationFollowsTheRobotConvention) {
+  // The specific force of a robot at rest with roll r, pitch p is R^T (0, 0, g).
+  const Tilt t{deg2rad(7), deg2rad(-12)};
+  const Eigen::Vector3d a = tiltToLevel(t).transpose() * Eigen::Vector3d(0, 0, 9.81);
+  const Tilt got = tiltFromAccel(a);
+  EXPECT_NEAR(got.roll, t.roll, 1e-12);
+  EXPECT_NEAR(got.pitch, t.pitch, 1e-12);
+  EXPECT_EQ(parseImuAxes("z,-x,-y") * Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(3, -1, -2));
+  EXPECT_THROW(parseImuAxes("x,x,z"), std::invalid_argument);
+  EXPECT_THROW(parseImuAxes("x,y,-z"), std::invalid_argument);  // left-handed
+  EXPECT_THROW(parseImuAxes("x,y"), std::invalid_argument);
+}
+
+TEST(ImportRgbdPoses, OfficeSample) {
+  HL_REQUIRE_SHARED(dir, "rgbd-office-5");
+  const auto before = test::snapshotFiles(dir);
+  const Dataset ds = loadDataset(dir);
+  EXPECT_EQ(ds.format, "rgbd-poses");
+  ASSERT_EQ(ds.snapshots.size(), 5u);
+  const ViewSpec& v = ds.views[0];
+  EXPECT_EQ(v.kind, ViewKind::Rgbd);
+  EXPECT_DOUBLE_EQ(v.pinhole.fx, 518.0);
+  EXPECT_DOUBLE_EQ(v.pinhole.cy, 253.5);
+  EXPECT_EQ(v.imageSize(), cv::Size(640, 480));
+  // Frame 1: t = (-0.229, 0.006, 0.029), a turn of about 13 degrees about the vertical.
+  const Pose p = *ds.snapshots[0].ground_truth;
+  EXPECT_NEAR(p.x, 0.0287837, 1e-9);
+  EXPECT_NEAR(p.y, 0.228993, 1e-9);
+  EXPECT_NEAR(p.z, -0.00645704, 1e-9);
+  EXPECT_NEAR(rad2deg(p.heading), 13.0, 0.5);
+  EXPECT_LT(std::abs(rad2deg(p.tilt.roll)), 5.0);
+  EXPECT_LT(std::abs(rad2deg(p.tilt.pitch)), 5.0);
+  const auto views = loadViews(ds, ds.snapshots[2]);
+  ASSERT_EQ(views[0].depth.type(), CV_32FC1);
+  double mn, mx;
+  cv::minMaxLoc(views[0].depth, &mn, &mx);
+  EXPECT_GE(mn, 0.0);
+  EXPECT_GT(mx, 0.5);  // millimetres decoded to metres, big-endian PGM
+  EXPECT_LT(mx, 10.0);
+  EXPECT_TRUE(validateDataset(ds).ok());
+  EXPECT_EQ(test::snapshotFiles(dir), before);
+}
+
+TEST(ImportRgbdPoses, SideFileAndOptions) {
+  test::TempDir tmp;
+  const auto dir = test::writeRgbdPoses(tmp.path() / "frames", 3);
+  Dataset ds = loadDataset(dir);
+  EXPECT_DOUBLE_EQ(ds.views[0].pinhole.fx, 14.0);
+  EXPECT_NEAR(ds.snapshots[2].ground_truth->y, -0.3, 1e-12);  // camera x right = robot -y
+  LoadOptions o;
+  o.intrinsics = LoadIntrinsics{20, 21, 8, 6};
+  o.depth_scale_m = 0.0002;
+  ds = loadDataset(dir, o);
+  EXPECT_DOUBLE_EQ(ds.views[0].pinhole.fy, 21.0);
+  EXPECT_DOUBLE_EQ(ds.views[0].depth.scale, 0.0002);
+}
+
+TEST(ImportTum, AssociatesByNearestTimestamp) {
+  test::TempDir tmp;
+  const auto dir = test::writeTum(tmp.path() / "tum", 4);
+  // One more rgb frame whose depth is too far away in time: left out.
+  test::writeText(dir / "rgb.txt", test::readText(dir / "rgb.txt") + "100.900000 rgb/100.000000.png\n");
+  const auto before = test::snapshotFiles(dir);
+  const Dataset ds = loadDataset(dir);
+  EXPECT_EQ(ds.format, "tum-rgbd");
+  ASSERT_EQ(ds.snapshots.size(), 4u);
+  EXPECT_NE(ds.description.find("4 of 5"), std::string::npos) << ds.description;
+  EXPECT_DOUBLE_EQ(ds.views[0].depth.scale, 1.0 / 5000);
+  EXPECT_DOUBLE_EQ(ds.views[0].pinhole.fx, 525.0);
+  const Snapshot& s = ds.snapshots[1];
+  EXPECT_EQ(s.id, "100.100000");
+  EXPECT_EQ(s.views[0].depth, "depth/100.105000.png");
+  ASSERT_TRUE(s.ground_truth);
+  EXPECT_NEAR(s.ground_truth->x, 0.1, 1e-9);
+  EXPECT_NEAR(s.ground_truth->heading, 0.0, 1e-6);  // camera along world +X, Z-up world
+  EXPECT_NEAR(s.ground_truth->z, 1.5, 1e-9);
+  ASSERT_TRUE(s.imu);
+  EXPECT_NEAR(rad2deg(s.imu->pitch), 10.0, 1e-4);  // camera pitched 10 degrees down
+  EXPECT_NEAR(rad2deg(s.imu->roll), 0.0, 1e-4);
+  EXPECT_TRUE(validateDataset(ds).ok());
+  EXPECT_EQ(test::snapshotFiles(dir), before);
+}
+
+TEST(ImportTum, MaxGapOption) {
+  test::TempDir tmp;
+  const auto dir = test::writeTum(tmp.path() / "tum", 3);
+  LoadOptions o;
+  o.max_time_gap_s = 0.001;  // depth is 5 ms after rgb
+  EXPECT_THROW(loadDataset(dir, o), DatasetError);
+}
+
+TEST(ImportEuroc, ImuGivesRollAndPitch) {
+  test::TempDir tmp;
+  const auto dir = test::writeEuroc(tmp.path() / "mav0", 3);
+  const Dataset ds = loadDataset(dir);
+  EXPECT_EQ(ds.format, "euroc");
+  ASSERT_EQ(ds.snapshots.size(), 3u);
+  EXPECT_EQ(ds.views[0].kind, ViewKind::Mono);
+  EXPECT_DOUBLE_EQ(ds.views[0].pinhole.fx, 15.0);
+  ASSERT_TRUE(ds.snapshots[0].imu);
+  EXPECT_NEAR(rad2deg(ds.snapshots[0].imu->roll), 5.0, 1e-4);
+  EXPECT_NEAR(rad2deg(ds.snapshots[0].imu->pitch), 0.0, 1e-4);
+  EXPECT_NEAR(*ds.snapshots[1].timestamp, 1403636579.808555392, 1e-6);
+  EXPECT_TRUE(validateDataset(ds).ok());
+}
+
+}  // namespace
+}  // namespace hl

@@ -1,0 +1,138 @@
+// Every method on perfect synthetic correspondences: direction error below 1 degree, or
+// below its documented bias (ALGORITHMS.md "Every method"). Measured figures are printed.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "homing/registry.h"
+#include "homing_test_util.h"
+
+namespace hl {
+namespace {
+
+using test::pose;
+
+struct Stats {
+  double worst = 0, sum = 0;
+  int n = 0, failed = 0;
+  double mean() const { return n ? sum / n : 0.0; }
+};
+
+// Direction errors of `method` from each current pose to the home pose (0, 0, 0).
+Stats directionErrors(const std::string& method, const std::vector<Eigen::Vector3d>& lm, const std::vector<Pose>& poses,
+                      const SyntheticOptions& o) {
+  const auto m = makeMethod(method);
+  Stats s;
+  for (const Pose& c : poses) {
+    const auto p = makeSyntheticPair(lm, pose(0, 0, 0), c, o);
+    const HomingVector v = m->compute(p.input);
+    if (!v.ok()) {
+      ++s.failed;
+      continue;
+    }
+    const double e = test::directionErrorDeg(v, p.truth);
+    s.worst = std::max(s.worst, e);
+    s.sum += e;
+    ++s.n;
+  }
+  std::printf("[ measured ] %-15s worst %7.3f deg, mean %7.3f deg over %d poses\n", method.c_str(), s.worst, s.mean(),
+              s.n);
+  return s;
+}
+
+SyntheticOptions panoramaWithDepth() {
+  SyntheticOptions o;
+  o.view.kind = SyntheticView::Panorama;  // bearings, elevations and 3D points all round
+  return o;
+}
+
+// 1 m from home in 8 directions, with assorted headings.
+std::vector<Pose> nearPoses() {
+  std::vector<Pose> out;
+  for (int k = 0; k < 8; ++k) {
+    const double a = 0.3 + 0.77 * k;  // not a symmetry of the ring
+    out.push_back(pose(std::cos(a), std::sin(a), -150.0 + 41.0 * k));
+  }
+  return out;
+}
+
+// Up to 5 m from home (seed 002's 10 x 10 m grid), assorted headings.
+std::vector<Pose> farPoses() {
+  std::vector<Pose> out;
+  SplitMixRng rng(3);
+  for (int k = 0; k < 12; ++k) out.push_back(pose(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-180, 180)));
+  return out;
+}
+
+TEST(PerfectData, StructureMethodsAreExactOnAnyLayout) {
+  // rigid (3D points) and seed 001's structure-based methods (bearing + elevation) need no
+  // assumption about the layout: on perfect data they recover the geometry exactly.
+  const auto lm = randomLandmarks(40, {0, 0}, 3.0, 20.0, 0.0, 3.0, 11);
+  for (const char* m : {"rigid", "goedeme-ransac", "goedeme-ekf"}) {
+    const Stats s = directionErrors(m, lm, farPoses(), panoramaWithDepth());
+    EXPECT_EQ(s.failed, 0) << m;
+    EXPECT_LT(s.worst, 1e-6) << m;
+  }
+  // The strip sees 270 degrees: same on the stereo strip in a room.
+  const Stats s = directionErrors("rigid", test::wallLandmarks(15, 3), farPoses(), SyntheticOptions{});
+  EXPECT_LT(s.worst, 1e-6);
+}
+
+TEST(PerfectData, BearingOnlyMethodsAreExactWithinTheirBiasOnIsotropicLandmarks) {
+  // Isotropic layout: 72 landmarks evenly spaced on a 10 m ring around home, robot 1 m away.
+  // The equal distance assumption (seed 002 methods) and Argyros' implicit isotropy then hold
+  // to first order in the displacement.
+  const auto ring = ringLandmarks(72, {0, 0}, 10.0, 0.0, 3.0, 5);
+  const std::map<std::string, double> bound = {
+      {"alv", 0.01},        // exact by symmetry
+      {"grad-aw", 0.01},    // exact by symmetry
+      {"grad-kw", 0.1},     // kernel weights: second-order effects
+      {"grad-nw", 3.0},     // sign weights: each landmark counts fully, so the 5 deg spacing quantises
+      {"predsearch", 0.6},  // 1 degree search grid: <= 0.5 deg, plus EDA
+      {"argyros", 0.1},
+  };
+  for (const auto& [m, b] : bound) {
+    const Stats s = directionErrors(m, ring, nearPoses(), panoramaWithDepth());
+    EXPECT_EQ(s.failed, 0) << m;
+    EXPECT_LT(s.worst, b) << m;
+  }
+}
+
+TEST(PerfectData, BearingOnlyMethodsAreBiasedButHomewardOnSeed002Layouts) {
+  // Seed 002 layout (25 landmarks, 5-20 m): the equal distance / isotropy assumptions fail,
+  // directions are biased (documented), yet every vector still points homeward (< 90 deg),
+  // which is what makes the fields convex (seed 002 section 4.2).
+  for (int layout = 0; layout < 4; ++layout) {
+    const auto lm = randomLandmarks(25, {0, 0}, 5.0, 20.0, 0.0, 3.0, 100 + static_cast<std::uint64_t>(layout));
+    for (const char* m : {"alv", "grad-aw", "grad-nw", "grad-kw", "predsearch", "argyros"}) {
+      const Stats s = directionErrors(m, lm, farPoses(), panoramaWithDepth());
+      EXPECT_EQ(s.failed, 0) << m;
+      EXPECT_LT(s.worst, 90.0) << m << " layout " << layout;
+    }
+  }
+}
+
+TEST(PerfectData, HsvDirectionIsExactWhenHomeIsOnItsAxis) {
+  // HSV is rotate-then-drive: its direction is a (or a + pi), exact when home lies on the
+  // robot's x axis after the rotation; elsewhere it is a heading, not a direction (bias
+  // documented in hsv.h; tests/homing/hsv_test.cpp checks the motion instead).
+  const auto lm = test::wallLandmarks(15, 3);
+  const std::vector<Pose> on_axis = {pose(-2, 0, 0), pose(1.5, 0, 0), pose(-0.5, 0, 0), pose(3, 0, 0)};
+  for (const char* m : {"hsv", "rhsv"}) {
+    const Stats s = directionErrors(m, lm, on_axis, SyntheticOptions{});
+    EXPECT_LT(s.worst, 1.0) << m;
+  }
+  // Pure rotations: the heading change is exact.
+  const auto hsv = makeMethod("hsv");
+  for (double h : {-120.0, -30.0, 10.0, 90.0}) {
+    const auto p = makeSyntheticPair(lm, pose(0, 0, 0), pose(0, 0, h), SyntheticOptions{});
+    const HomingVector v = hsv->compute(p.input);
+    ASSERT_TRUE(v.ok());
+    EXPECT_NEAR(*v.heading_change, p.truth.heading_change, 1e-9) << h;
+    EXPECT_NEAR(*v.distance, 0.0, 1e-9) << h;
+  }
+}
+
+}  // namespace
+}  // namespace hl
