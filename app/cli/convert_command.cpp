@@ -64,18 +64,8 @@ int runConvert(const std::vector<std::string>& args, Io io) {
   } catch (const Cancelled&) {
     io.err << "\ninterrupted: nothing written to " << dst << "\n";
     return kExitInterrupted;
-  } catch (const DatasetError& e) {
-    io.err << "invalid: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const CLI::ValidationError& e) {
-    io.err << app.get_name() << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    io.err << app.get_name() << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    io.err << app.get_name() << ": error: " << e.what() << "\n";
-    return kExitRuntime;
+  } catch (...) {
+    return reportException(app.get_name(), io);
   }
 }
 

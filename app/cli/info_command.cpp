@@ -105,15 +105,8 @@ int runInfo(const std::vector<std::string>& args, Io io) {
   Dataset ds;
   try {
     ds = loadDataset(path, flags.options());
-  } catch (const DatasetError& e) {
-    io.err << "invalid: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const CLI::ValidationError& e) {
-    io.err << app.get_name() << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    io.err << "error: " << e.what() << "\n";
-    return kExitRuntime;
+  } catch (...) {
+    return reportException(app.get_name(), io);
   }
   printSummary(ds, io.out);
   if (table) printTable(ds, io.out);

@@ -1,6 +1,7 @@
 #include "parse.h"
 
 #include "dataset/csv.h"
+#include "dataset/errors.h"
 
 namespace hl::cli {
 
@@ -17,6 +18,27 @@ std::optional<int> parseArgs(CLI::App& app, const std::vector<std::string>& args
     return kExitBadInput;
   }
   return std::nullopt;
+}
+
+int reportException(const std::string& command, Io io) {
+  try {
+    throw;
+  } catch (const Cancelled&) {
+    io.err << "\ninterrupted\n";
+    return kExitInterrupted;
+  } catch (const DatasetError& e) {
+    io.err << "invalid: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const CLI::ValidationError& e) {
+    io.err << command << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    io.err << command << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    io.err << command << ": error: " << e.what() << "\n";
+    return kExitRuntime;
+  }
 }
 
 std::vector<double> parseNumbers(const std::string& text, const std::string& option, size_t min_count,

@@ -17,6 +17,10 @@ namespace hl::cli {
 
 std::optional<int> parseArgs(CLI::App& app, const std::vector<std::string>& args, Io io);
 
+// Call inside `catch (...)`: prints the exception being handled and returns its exit code:
+// bad input (DatasetError, invalid options, std::invalid_argument) 2, Cancelled 130, else 1.
+int reportException(const std::string& command, Io io);
+
 // "3x4" -> {3, 4}; "1.5,2" -> {1.5, 2}. Throw CLI::ValidationError with the option's name.
 std::pair<int, int> parseSize(const std::string& text, const std::string& option);
 std::vector<double> parseNumbers(const std::string& text, const std::string& option, size_t min_count,

@@ -223,15 +223,8 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
     if (!quiet) io.err << "\n";
     io.out << "wrote " << plan.size() << " snapshots to " << out << "\n";
     return kExitOk;
-  } catch (const CLI::ValidationError& e) {
-    io.err << app.get_name() << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    io.err << app.get_name() << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    io.err << app.get_name() << ": error: " << e.what() << "\n";
-    return kExitRuntime;
+  } catch (...) {
+    return reportException(app.get_name(), io);
   }
 }
 
