@@ -39,6 +39,19 @@ RgbdCamera readRgbdCamera(const fs::path& dir, const LoadOptions& opt, RgbdCamer
   return catchYaml(YamlCtx{dir / "camera.yaml"}, [&] { return readCamera(dir, opt, cam); });
 }
 
+ViewSpec rgbdView(const RgbdCamera& cam, int width, int height) {
+  PinholeIntrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fx = cam.k.fx;
+  k.fy = cam.k.fy;
+  k.cx = cam.k.cx;
+  k.cy = cam.k.cy;
+  ViewSpec v = ViewSpec::makePinhole("rgbd", ViewKind::Rgbd, k);
+  v.depth.scale = cam.depth_scale_m;
+  return v;
+}
+
 bool isRgbdPosesDataset(const fs::path& dir) {
   std::error_code ec;
   return fs::is_regular_file(dir / "pose.txt", ec) && fs::is_directory(dir / "color", ec) &&
@@ -63,16 +76,7 @@ Dataset loadRgbdPosesDataset(const fs::path& dir, const LoadOptions& opt) {
   } catch (const DatasetError& e) {
     throw DatasetError(first, 0, e.field(), e.message());
   }
-  PinholeIntrinsics k;
-  k.width = h.width;
-  k.height = h.height;
-  k.fx = cam.k.fx;
-  k.fy = cam.k.fy;
-  k.cx = cam.k.cx;
-  k.cy = cam.k.cy;
-  ViewSpec v = ViewSpec::makePinhole("rgbd", ViewKind::Rgbd, k);
-  v.depth.scale = cam.depth_scale_m;
-  ds.views.push_back(v);
+  ds.views.push_back(rgbdView(cam, h.width, h.height));
   std::error_code ec;
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::string n = std::to_string(i + 1);

@@ -27,6 +27,8 @@ struct RgbdCamera {
   PoseWorld world = PoseWorld::YDown;
 };
 RgbdCamera readRgbdCamera(const std::filesystem::path& dir, const LoadOptions& opt, RgbdCamera defaults);
+// The `rgbd` view of a camera whose colour images are width x height.
+ViewSpec rgbdView(const RgbdCamera& cam, int width, int height);
 
 bool isRgbdPosesDataset(const std::filesystem::path& dir);
 Dataset loadRgbdPosesDataset(const std::filesystem::path& dir, const LoadOptions& options);

@@ -103,16 +103,7 @@ Dataset loadTumDataset(const fs::path& dir, const LoadOptions& opt) {
   } catch (const DatasetError& e) {
     throw DatasetError(rgb_file, rgb.front().line, "filename", e.what());
   }
-  PinholeIntrinsics k;
-  k.width = h.width;
-  k.height = h.height;
-  k.fx = cam.k.fx;
-  k.fy = cam.k.fy;
-  k.cx = cam.k.cx;
-  k.cy = cam.k.cy;
-  ViewSpec v = ViewSpec::makePinhole("rgbd", ViewKind::Rgbd, k);
-  v.depth.scale = cam.depth_scale_m;
-  ds.views.push_back(v);
+  ds.views.push_back(rgbdView(cam, h.width, h.height));
   for (const TimedFile& f : rgb) {
     const long d = nearestInTime(depth, f.t, opt.max_time_gap_s);
     if (d < 0) continue;
