@@ -3,28 +3,12 @@
 #include <sstream>
 
 #include "dataset/errors.h"
+#include "dataset/import_text.h"
 #include "dataset/native_format.h"
 
 namespace hl {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string readText(const fs::path& p) {
-  std::error_code ec;
-  if (!fs::exists(p, ec)) throw DatasetError(p, 0, "", "file does not exist");
-  const auto size = fs::file_size(p, ec);
-  if (ec) throw DatasetError(p, 0, "", "cannot read: " + ec.message());
-  if (size > 256ull * 1024 * 1024) throw DatasetError(p, 0, "", "file is larger than 256 MiB; refusing to parse it");
-  std::ifstream f(p, std::ios::binary);
-  if (!f) throw DatasetError(p, 0, "", "cannot open the file for reading");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 bool isNativeDataset(const fs::path& dir) {
   std::error_code ec;
@@ -41,10 +25,10 @@ Dataset loadNativeDataset(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw DatasetError(dir, 0, "", "not a folder");
   const fs::path yaml = dir / "dataset.yaml", csv = dir / "snapshots.csv";
-  Dataset ds = parseNativeYaml(readText(yaml), yaml);
+  Dataset ds = parseNativeYaml(readTextFile(yaml), yaml);
   ds.root = dir;
   ds.table = csv;
-  ds.snapshots = parseNativeCsv(readText(csv), ds, csv);
+  ds.snapshots = parseNativeCsv(readTextFile(csv), ds, csv);
   return ds;
 }
 
