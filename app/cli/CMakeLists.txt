@@ -1,7 +1,17 @@
 # The CLI's commands are a library so tests can call them; the executable is main.cpp only.
 hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
-  SOURCES commands.cpp convert_command.cpp info_command.cpp parse.cpp simulate_command.cpp
-  DEPS hl_dataset hl_sim CLI11::CLI11)
+  SOURCES
+    bench_command.cpp
+    commands.cpp
+    convert_command.cpp
+    experiment_command.cpp
+    extract_command.cpp
+    home_command.cpp
+    info_command.cpp
+    match_command.cpp
+    parse.cpp
+    simulate_command.cpp
+  DEPS hl_dataset hl_sim hl_features hl_homing hl_eval CLI11::CLI11)
 
 add_executable(hominglab-cli main.cpp)
 target_link_libraries(hominglab-cli PRIVATE hl_cli)

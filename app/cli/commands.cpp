@@ -19,6 +19,11 @@ const Command kCommands[] = {
     {"info", "describe and validate a dataset (exit 0 valid, 2 invalid)", runInfo},
     {"simulate", "render a synthetic dataset (grid, route or listed poses) in a named world", runSimulate},
     {"convert", "write a dataset of any supported format as a native dataset", runConvert},
+    {"extract", "fill the feature cache for a whole dataset, in parallel", runExtract},
+    {"match", "match features between a home and a current snapshot; JSON and a drawing", runMatch},
+    {"home", "homing vectors of one or all methods for a home/current pair", runHome},
+    {"bench", "measure speed and quality (bench features)", runBench},
+    {"experiment", "run one of the papers' experiments (bon-fields, ...)", runExperiment},
 };
 
 void usage(std::ostream& o) {

@@ -37,6 +37,11 @@ int run(const std::vector<std::string>& args, Io io);
 int runInfo(const std::vector<std::string>& args, Io io);
 int runSimulate(const std::vector<std::string>& args, Io io);
 int runConvert(const std::vector<std::string>& args, Io io);
+int runExtract(const std::vector<std::string>& args, Io io);
+int runMatch(const std::vector<std::string>& args, Io io);
+int runHome(const std::vector<std::string>& args, Io io);
+int runBench(const std::vector<std::string>& args, Io io);
+int runExperiment(const std::vector<std::string>& args, Io io);
 
 // The options of commands that open a dataset (--format, --spacing, ...), bound to one struct.
 struct LoadFlags {

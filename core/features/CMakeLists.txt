@@ -1,0 +1,25 @@
+# Correspondences between views: extraction, matching, KLT tracking, the feature cache.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d flann video calib3d)
+find_package(SQLite3 REQUIRED)
+hominglab_add_library(hl_features
+  SOURCES
+    # extraction
+    colour_moments.cpp
+    column_segments.cpp
+    extract.cpp
+    extract_opencv.cpp
+    feature_set.cpp
+    # matching
+    correspondences.cpp
+    epipolar_ransac.cpp
+    matcher.cpp
+    # cache
+    feature_blob.cpp
+    feature_cache.cpp
+    # tracking
+    klt_tracker.cpp
+    # pipeline and quality
+    match_quality.cpp
+    pair_matching.cpp
+  DEPS hl_homing hl_dataset hl_jobs opencv_core opencv_imgproc opencv_features2d
+  PRIVATE_DEPS opencv_flann opencv_video opencv_calib3d SQLite::SQLite3)

@@ -1,0 +1,24 @@
+#pragma once
+// Kept matches as the homing methods' input: each feature's pixel plus the bearing,
+// elevation, 3D point and scale its view provides (ALGORITHMS.md "Correspondence input").
+//
+//   auto c = hl::toCorrespondences(home_view, home_f, current_view, current_f, result);
+//   hl::HomingInput in;  in.matches = c;          // c[k].index is the index into result.matches
+#include <vector>
+
+#include "dataset/view.h"
+#include "features/feature_set.h"
+#include "features/matcher.h"
+#include "homing/correspondence.h"
+
+namespace hl {
+
+// What a view knows about one of its pixels (depth where the view has a valid reading).
+FeatureObservation observe(const View& view, cv::Point2d pixel, std::optional<double> scale = std::nullopt);
+
+// One Correspondence per kept match, in match order.
+std::vector<Correspondence> toCorrespondences(const View& home_view, const FeatureSet& home,
+                                              const View& current_view, const FeatureSet& current,
+                                              const MatchResult& result);
+
+}  // namespace hl

@@ -1,0 +1,32 @@
+#pragma once
+// The features of one view image: keypoints in the full view's pixel coordinates, one
+// descriptor row per keypoint, and where each came from.
+//
+//   hl::FeatureSet f = hl::extractFeatures(view, hl::ExtractorOptions{});
+//   for (size_t i = 0; i < f.size(); ++i) draw(f.keypoints[i].pt, f.sub_image[i]);
+//
+// Panoramas: keypoints lie in [0, width) even when found across the seam.
+// Stereo strips: each sub-image is searched on its own (their borders are discontinuities);
+// sub_image[i] says which, so its pan is spec.strip.pans[sub_image[i]].
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+namespace hl {
+
+struct FeatureSet {
+  std::string extractor;                // options key (ExtractorOptions::key()) that made it
+  std::vector<cv::KeyPoint> keypoints;  // full-view pixels (OpenCV convention)
+  cv::Mat descriptors;                  // one row per keypoint: CV_32F (L2) or CV_8U (Hamming)
+  std::vector<int> sub_image;           // parallel to keypoints; 0 outside stereo strips
+  cv::Mat colour;                       // optional CV_32F rows of colour moments (seed 001 II-A)
+
+  std::size_t size() const { return keypoints.size(); }
+  bool binary() const { return descriptors.type() == CV_8U; }
+  bool operator==(const FeatureSet& o) const;  // exact: keypoints, descriptors, sub-images, colour
+};
+
+}  // namespace hl

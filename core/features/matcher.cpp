@@ -1,0 +1,2 @@
+// placeholder: implemented by the owner of this file
+#include "features/matcher.h"

@@ -1,0 +1,1 @@
+# Evaluation tests (owned by core/eval's author).

@@ -1,0 +1,6 @@
+# Correspondences: each concept its own test program so they build independently.
+hominglab_add_test(features_extract_test SOURCES extract_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
+hominglab_add_test(features_match_test SOURCES match_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
+hominglab_add_test(features_cache_test SOURCES cache_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
+hominglab_add_test(features_klt_test SOURCES klt_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
+hominglab_add_test(features_pipeline_test SOURCES pipeline_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
