@@ -15,7 +15,7 @@ PACKAGES=(
   qt6-base-dev libqt6opengl6-dev libgl-dev
   libopencv-dev libeigen3-dev libvtk9-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libsqlite3-dev libyaml-cpp-dev libcli11-dev
+  libsqlite3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev
 )

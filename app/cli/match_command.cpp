@@ -1,11 +1,121 @@
-// placeholder until the command is written
+// hominglab-cli match DATASET --home ID --current ID: features and matches of one pair, as
+// JSON (every candidate with its status) and as the picture of seed 000 Fig. 2.
+#include <map>
 #include <ostream>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
+#include "dataset/image_io.h"
+#include "dataset/load.h"
+#include "dataset/native_format.h"
+#include "feature_flags.h"
+#include "features/match_drawing.h"
+#include "features/match_quality.h"
+#include "features/pair_matching.h"
+#include "geometry/angles.h"
+#include "hominglab/version.h"
+#include "parse.h"
+#include "snapshot_lookup.h"
 
 namespace hl::cli {
-int runMatch(const std::vector<std::string>&, Io io) {
-  io.err << "not implemented yet\n";
-  return kExitRuntime;
+
+namespace {
+
+nlohmann::json observationJson(const FeatureObservation& o) {
+  nlohmann::json j{{"u", o.pixel.x}, {"v", o.pixel.y}};
+  if (const auto b = bearingOf(o)) j["bearing_deg"] = rad2deg(*b);
+  if (const auto e = elevationOf(o)) j["elevation_deg"] = rad2deg(*e);
+  if (const auto p = pointOf(o)) j["point_m"] = {p->x(), p->y(), p->z()};
+  return j;
 }
+
+nlohmann::json pairJson(const PairMatches& p, const std::optional<MatchGrades>& grades) {
+  nlohmann::json matches = nlohmann::json::array();
+  size_t kept = 0;
+  for (const Match& m : p.result.matches) {
+    nlohmann::json j{{"home", m.home},
+                     {"current", m.current},
+                     {"status", toString(m.status)},
+                     {"distance", m.distance},
+                     {"home_depth", m.home_depth},
+                     {"current_depth", m.current_depth}};
+    if (m.kept()) {
+      const Correspondence& c = p.correspondences[kept];
+      j["home_feature"] = observationJson(c.home);
+      j["current_feature"] = observationJson(c.current);
+      if (grades && grades->error[kept]) j["truth_error_deg"] = rad2deg(*grades->error[kept]);
+      ++kept;
+    }
+    matches.push_back(std::move(j));
+  }
+  return matches;
+}
+
+}  // namespace
+
+int runMatch(const std::vector<std::string>& args, Io io) {
+  CLI::App app{
+      "Match the features of a home and a current snapshot. Prints the counts per status; --out writes every\n"
+      "candidate with its status, pixels, bearings and 3D points as JSON, --draw the home view above the\n"
+      "current view with a line per match (green kept, yellow kept without depth, red geometric outlier)."};
+  app.name(args.empty() ? "match" : args[0]);
+  std::string dataset, home_id, current_id, out, draw;
+  bool all_lines = false;
+  LoadFlags load;
+  FeatureFlags features;
+  app.add_option("DATASET", dataset, "dataset folder")->required();
+  app.add_option("--home", home_id, "id of the home snapshot")->required();
+  app.add_option("--current", current_id, "id of the current snapshot")->required();
+  app.add_option("--out", out, "write the matches as JSON to this file");
+  app.add_option("--draw", draw, "write the picture to this PNG file");
+  app.add_flag("--draw-rejected", all_lines, "also draw ratio-test and mutual-check rejects");
+  addLoadOptions(app, load);
+  addFeatureOptions(app, features, true);
+  if (auto rc = parseArgs(app, args, io)) return *rc;
+  try {
+    const Dataset ds = loadDataset(dataset, load.options());
+    const Snapshot& home = findSnapshot(ds, home_id, "--home");
+    const Snapshot& current = findSnapshot(ds, current_id, "--current");
+    auto cache = openCache(features);
+    const PairMatches pair = matchSnapshots(ds, home, current, features.options(), cache.get());
+    std::optional<MatchGrades> grades;
+    if (home.ground_truth && current.ground_truth && pair.home_view.spec.has_depth())
+      grades = gradeMatches(pair, *home.ground_truth, *current.ground_truth);
+
+    std::map<std::string, int> counts;
+    for (const Match& m : pair.result.matches) ++counts[toString(m.status)];
+    io.out << "home " << home_id << ": " << pair.home.size() << " features, current " << current_id << ": "
+           << pair.current.size() << " features (" << features.extractor.name << ", " << features.match.matcher
+           << ")\n";
+    for (const auto& [status, n] : counts) io.out << "  " << status << " " << n << "\n";
+    if (grades)
+      io.out << "  correct by ground truth: " << grades->correct << " of " << grades->correct + grades->wrong
+             << " graded kept matches (" << grades->ungraded << " without home depth)\n";
+    io.out << "  time: extract " << pair.extract_seconds * 1000 << " ms, match " << pair.match_seconds * 1000
+           << " ms\n";
+    if (!out.empty()) {
+      nlohmann::json j{{"program", std::string("hominglab-cli ") + kVersion},
+                       {"dataset", ds.root.string()},
+                       {"home", home_id},
+                       {"current", current_id},
+                       {"extractor", features.extractor.key()},
+                       {"matcher", features.match.key()},
+                       {"home_features", pair.home.size()},
+                       {"current_features", pair.current.size()},
+                       {"kept", pair.result.kept()},
+                       {"matches", pairJson(pair, grades)}};
+      writeFileAtomic(out, j.dump(1) + "\n");
+    }
+    if (!draw.empty()) {
+      MatchDrawing style;
+      style.ratio = style.not_mutual = all_lines;
+      writePng(draw, drawMatches(pair, style));
+    }
+    return kExitOk;
+  } catch (...) {
+    return reportException(app.get_name(), io);
+  }
+}
+
 }  // namespace hl::cli

@@ -1,5 +1,7 @@
 #include "dataset/image_io.h"
 
+#include "dataset/native_format.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -265,9 +267,7 @@ void writePng(const fs::path& path, const cv::Mat& image) {
   const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 9};
   std::vector<uint8_t> buf;
   if (!cv::imencode(".png", image, buf, params)) throw std::runtime_error("cannot encode PNG for " + path.string());
-  std::ofstream f(path, std::ios::binary);
-  f.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
-  if (!f) throw std::runtime_error("cannot write " + path.string());
+  writeFileAtomic(path, std::string(buf.begin(), buf.end()));
 }
 
 }  // namespace hl

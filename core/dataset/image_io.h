@@ -43,7 +43,8 @@ cv::Mat readDepth(const std::filesystem::path& path, const DepthEncoding& enc, c
 cv::Mat encodeDepth(const cv::Mat& metres, const DepthEncoding& enc);
 cv::Mat decodeDepth(const cv::Mat& raw16, const DepthEncoding& enc);
 
-// Writes a PNG (8-bit image or 16-bit depth) deterministically. Throws std::runtime_error.
+// Writes a PNG (8-bit image or 16-bit depth) deterministically and atomically (temporary
+// file renamed into place). Throws std::runtime_error.
 void writePng(const std::filesystem::path& path, const cv::Mat& image);
 
 }  // namespace hl

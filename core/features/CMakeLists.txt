@@ -19,6 +19,7 @@ hominglab_add_library(hl_features
     # tracking
     klt_tracker.cpp
     # pipeline and quality
+    match_drawing.cpp
     match_quality.cpp
     pair_matching.cpp
   DEPS hl_homing hl_dataset hl_jobs opencv_core opencv_imgproc opencv_features2d

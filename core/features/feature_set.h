@@ -8,6 +8,8 @@
 // Panoramas: keypoints lie in [0, width) even when found across the seam.
 // Stereo strips: each sub-image is searched on its own (their borders are discontinuities);
 // sub_image[i] says which, so its pan is spec.strip.pans[sub_image[i]].
+// Order: per sub-image (left to right), strongest response first. An empty set still has
+// descriptors of the extractor's width and type (0 rows), so binary() is meaningful.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -22,7 +24,8 @@ struct FeatureSet {
   std::vector<cv::KeyPoint> keypoints;  // full-view pixels (OpenCV convention)
   cv::Mat descriptors;                  // one row per keypoint: CV_32F (L2) or CV_8U (Hamming)
   std::vector<int> sub_image;           // parallel to keypoints; 0 outside stereo strips
-  cv::Mat colour;                       // optional CV_32F rows of colour moments (seed 001 II-A)
+  cv::Mat colour;  // with ExtractorOptions::colour on BGR images: CV_32F rows parallel to keypoints
+                   // (colour_moments.h, seed 001 II-A-1); otherwise empty
 
   std::size_t size() const { return keypoints.size(); }
   bool binary() const { return descriptors.type() == CV_8U; }

@@ -21,9 +21,8 @@ struct MatchGrades {
 };
 
 // A match is correct when the predicted and observed current rays differ by at most
-// `threshold` (rad; default 1 degree, a few pixels in the views we simulate) and the
-// point is not occluded... (occlusion is not checked: a wrongly matched occluded point is
-// caught by its angle).
+// `threshold` (rad; default 1 degree, about 3 px in the simulated views). Occlusion is not
+// modelled: a match to a point hidden in the current view is still graded by its angle.
 MatchGrades gradeMatches(const PairMatches& pair, const Pose& home_pose, const Pose& current_pose,
                          double threshold = 0.017453292519943295);
 

@@ -6,28 +6,46 @@
 //   hl::MatchOptions o;                     // ratio 0.6 as in the original HSV code
 //   hl::MatchResult r = hl::matchFeatures(home_view, home_f, current_view, current_f, o);
 //   for (const hl::Match& m : r.matches) if (m.kept()) use(m.home, m.current);
+//
+// Stages, each seeing only what passed the earlier ones (a candidate's status is the first
+// stage it fails): nearest two current features of each home feature (k = 2), ratio test,
+// mutual check (the current feature's nearest home feature is this one), colour check, then
+// epipolar RANSAC (epipolar_ransac.h) over the survivors' rays (ViewSpec::ray of each
+// keypoint). Verification only flags outliers of a model that at least 8 matches support;
+// with fewer candidates, a degenerate configuration or a weak model it keeps the earlier
+// stages' result, and MatchResult::geometric says which. A survivor without a ray in either
+// view cannot be judged and stays kept.
+//
+// Determinism: ties in descriptor distance go to the lower index (for FLANN, among the
+// neighbours its search returns). Brute force is exact and independent of
+// cv::setNumThreads. FLANN (KD-trees for float descriptors, LSH for binary) builds its
+// index from OpenCV's thread-local cv::theRNG(), so unseeded, two calls in one process give
+// different neighbours; the matcher seeds it from `seed` while building each index and
+// restores it afterwards, so FLANN results are repeatable run to run and at any thread
+// count too, though approximate: they can differ from brute force.
 #include <string>
 #include <vector>
 
 #include "dataset/view.h"
+#include "features/epipolar_ransac.h"
 #include "features/feature_set.h"
 
 namespace hl {
 
 struct MatchOptions {
-  std::string matcher = "bf";  // "bf" (exact) or "flann" (approximate, faster on large sets)
-  double ratio = 0.6;          // Lowe's ratio test; 1 disables it
-  bool mutual = true;          // keep only matches that are each other's best
+  std::string matcher = "bf";        // "bf" (exact) or "flann" (approximate; pays off beyond a few thousand features)
+  double ratio = 0.6;                // Lowe's ratio test; 1 disables it
+  bool mutual = true;                // keep only matches that are each other's best
   double max_colour_distance = 0.0;  // > 0: drop matches whose colour moments differ more (needs colour)
   // Geometric verification: "none", or "epipolar" (RANSAC on the essential matrix of the
   // views' unit rays; works for every view kind with a ray model).
   std::string geometric = "epipolar";
-  double epipolar_threshold_deg = 1.0;  // angular residual of an inlier
-  int ransac_iterations = 500;
-  unsigned seed = 1;  // RANSAC sampling
+  double epipolar_threshold_deg = 1.0;  // angular residual of an inlier (ray to epipolar plane, both views)
+  int ransac_iterations = 500;          // 8-point samples drawn (always all of them)
+  unsigned seed = 1;                    // RANSAC sampling and FLANN index construction
 
-  std::string check() const;
-  std::string key() const;
+  std::string check() const;  // "" or the offending field
+  std::string key() const;    // canonical text of every field (caches, reports)
 };
 
 // Why a candidate (each home feature's best current feature) was kept or dropped.
@@ -35,8 +53,8 @@ enum class MatchStatus { Kept, RatioTest, NotMutual, ColourMismatch, GeometricOu
 std::string toString(MatchStatus s);  // "kept", "ratio", "not-mutual", "colour", "geometric"
 
 struct Match {
-  int home = -1;     // index into the home FeatureSet
-  int current = -1;  // index into the current FeatureSet
+  int home = -1;                 // index into the home FeatureSet
+  int current = -1;              // index into the current FeatureSet
   float distance = 0.0f;         // descriptor distance to the best candidate
   float second_distance = 0.0f;  // to the second best (ratio test); +inf if none
   MatchStatus status = MatchStatus::Kept;
@@ -47,11 +65,16 @@ struct Match {
 };
 
 struct MatchResult {
-  std::vector<Match> matches;  // one per home feature that had a candidate, in home order
+  std::vector<Match> matches;                           // one per home feature that had a candidate, in home order
+  bool colour_checked = false;                          // max_colour_distance > 0 and both sets had colour rows
+  EpipolarOutcome geometric = EpipolarOutcome::NotRun;  // Verified, or why nothing was flagged
   int kept() const;
+  int count(MatchStatus s) const;
 };
 
-// Throws std::invalid_argument for invalid options or incompatible descriptor types.
+// Throws std::invalid_argument for invalid options, a malformed set (descriptor rows or
+// colour rows not one per keypoint, descriptors neither CV_32F nor CV_8U) or sets whose
+// descriptor types or widths differ. An empty set gives an empty result.
 MatchResult matchFeatures(const View& home_view, const FeatureSet& home, const View& current_view,
                           const FeatureSet& current, const MatchOptions& options);
 

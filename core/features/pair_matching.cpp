@@ -1,2 +1,68 @@
-// placeholder: implemented by the owner of this file
 #include "features/pair_matching.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "dataset/load.h"
+#include "features/correspondences.h"
+
+namespace hl {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::string FeatureOptions::check() const {
+  if (std::string e = extractor.check(); !e.empty()) return e;
+  return match.check();
+}
+
+int viewIndex(const Dataset& ds, const std::string& name) {
+  if (ds.views.empty()) throw std::invalid_argument("dataset " + ds.root.string() + " has no views");
+  if (name.empty()) return 0;
+  if (const int i = ds.viewIndex(name); i >= 0) return i;
+  std::string names;
+  for (const auto& v : ds.views) names += (names.empty() ? "" : ", ") + v.name;
+  throw std::invalid_argument("dataset " + ds.root.string() + " has no view '" + name + "' (views: " + names + ")");
+}
+
+PairMatches matchViews(View home_view, View current_view, const FeatureOptions& options, FeatureCache* cache) {
+  if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
+  PairMatches p;
+  p.home_view = std::move(home_view);
+  p.current_view = std::move(current_view);
+  const auto t0 = std::chrono::steady_clock::now();
+  p.home = cachedExtract(p.home_view, options.extractor, cache);
+  p.current = cachedExtract(p.current_view, options.extractor, cache);
+  p.extract_seconds = secondsSince(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  p.result = matchFeatures(p.home_view, p.home, p.current_view, p.current, options.match);
+  p.correspondences = toCorrespondences(p.home_view, p.home, p.current_view, p.current, p.result);
+  p.match_seconds = secondsSince(t1);
+  return p;
+}
+
+PairMatches matchSnapshots(const Dataset& ds, const Snapshot& home, const Snapshot& current,
+                           const FeatureOptions& options, FeatureCache* cache) {
+  if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
+  const auto v = static_cast<size_t>(viewIndex(ds, options.view));
+  return matchViews(loadViews(ds, home)[v], loadViews(ds, current)[v], options, cache);
+}
+
+HomingInput homingInput(const PairMatches& pair, const Snapshot& home, const Snapshot& current, const Dataset& ds) {
+  HomingInput in;
+  in.matches = pair.correspondences;
+  in.home_tilt = home.imu;
+  in.current_tilt = current.imu;
+  in.home_compass = home.compass;
+  in.current_compass = current.compass;
+  in.sonar = current.sonar;
+  in.sonar_config = ds.sonar;
+  return in;
+}
+
+}  // namespace hl

@@ -39,6 +39,9 @@ struct PairMatches {
 // listing the dataset's views if there is none of that name.
 int viewIndex(const Dataset& ds, const std::string& name);
 
+// Extract (through the cache, which may be null), match and convert two loaded views.
+PairMatches matchViews(View home_view, View current_view, const FeatureOptions& options, FeatureCache* cache);
+
 PairMatches matchSnapshots(const Dataset& ds, const Snapshot& home, const Snapshot& current,
                            const FeatureOptions& options, FeatureCache* cache);
 

@@ -3,6 +3,7 @@ hominglab_add_library(hl_homing
   SOURCES
     alv.cpp
     argyros.cpp
+    comparison.cpp
     compass_bearings.cpp
     correspondence.cpp
     goal_ekf.cpp
@@ -24,3 +25,16 @@ hominglab_add_library(hl_homing
     synthetic.cpp
   DEPS hl_nav hl_geometry hl_dataset Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
+
+# Built-in presets (resources/presets/*.yaml) compiled in, so `--preset table-4.1` works
+# from any folder; editing a preset re-runs CMake.
+set(HL_PRESET_FILES ${HOMINGLAB_SOURCE_ROOT}/resources/presets/table-4.1.yaml)
+set(HL_PRESET_ENTRIES "")
+foreach(f ${HL_PRESET_FILES})
+  get_filename_component(n ${f} NAME_WLE)
+  file(READ ${f} text)
+  string(APPEND HL_PRESET_ENTRIES "    {\"${n}\", R\"hlpreset(${text})hlpreset\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+endforeach()
+configure_file(builtin_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_presets.cpp @ONLY)
+target_sources(hl_homing PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/builtin_presets.cpp)

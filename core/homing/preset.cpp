@@ -201,6 +201,20 @@ void applyPreset(const std::filesystem::path& file, HomingOptions& options) {
   applyPresetText(ss.str(), file, options);
 }
 
+void applyNamedPreset(const std::string& name_or_file, HomingOptions& options) {
+  const auto& builtin = builtinPresets();
+  if (auto it = builtin.find(name_or_file); it != builtin.end()) {
+    applyPresetText(it->second, "preset " + name_or_file, options);
+    return;
+  }
+  if (!std::filesystem::exists(name_or_file)) {
+    std::string names;
+    for (const auto& [n, text] : builtin) names += (names.empty() ? "" : ", ") + n;
+    throw DatasetError(name_or_file, 0, "", "no such preset file, and not a built-in preset (" + names + ")");
+  }
+  applyPreset(name_or_file, options);
+}
+
 HomingOptions loadPreset(const std::filesystem::path& file) {
   HomingOptions o;
   applyPreset(file, o);

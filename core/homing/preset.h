@@ -3,6 +3,7 @@
 //
 //   hl::HomingOptions o = hl::loadPreset("resources/presets/table-4.1.yaml");
 //   hl::applyPreset(user_file, o);            // later files override earlier ones
+//   hl::applyNamedPreset("table-4.1", o);     // a built-in preset by name, or a file path
 //
 // Format (version 1):
 //   format: hominglab-preset
@@ -16,6 +17,7 @@
 // hl::DatasetError naming the file, the line and the field (e.g. "rhsv.g_c").
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,11 @@ void applyPreset(const std::filesystem::path& file, HomingOptions& options);
 HomingOptions loadPreset(const std::filesystem::path& file);  // applied to the defaults
 // Same, from text; `file` only names the source in errors.
 void applyPresetText(const std::string& text, const std::filesystem::path& file, HomingOptions& options);
+
+// The presets shipped in resources/presets, compiled in: name ("table-4.1") -> YAML text.
+const std::map<std::string, std::string>& builtinPresets();
+// `name_or_file` is a built-in preset's name or a path to a preset file.
+void applyNamedPreset(const std::string& name_or_file, HomingOptions& options);
 
 // "section.key" of every field a preset may set (documentation, tests, GUI forms).
 std::vector<std::string> presetKeys();

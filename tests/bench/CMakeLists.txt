@@ -7,3 +7,8 @@ hominglab_warnings(hominglab_bench_sim)
 add_executable(hominglab_bench_homing homing_bench.cpp)
 target_link_libraries(hominglab_bench_homing PRIVATE hl_homing benchmark::benchmark)
 hominglab_warnings(hominglab_bench_homing)
+
+# Features: extraction vs plain cv::SIFT, matching at 500/2000 features, cache hit.
+add_executable(hominglab_bench_features features_bench.cpp)
+target_link_libraries(hominglab_bench_features PRIVATE hl_features hl_sim benchmark::benchmark)
+hominglab_warnings(hominglab_bench_features)

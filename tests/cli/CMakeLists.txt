@@ -10,3 +10,11 @@ set_tests_properties(samples_regenerate_bytes_match PROPERTIES TIMEOUT 1200 LABE
 add_test(NAME cli_interrupt_leaves_nothing
   COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_interrupt.sh $<TARGET_FILE:hominglab-cli>)
 set_tests_properties(cli_interrupt_leaves_nothing PROPERTIES TIMEOUT 300)
+
+# kill -9 during extract leaves a valid cache; the resumed run's features equal a cache-less run's.
+add_test(NAME cli_extract_kill_resumes
+  COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_extract_kill.sh $<TARGET_FILE:hominglab-cli> ${HOMINGLAB_SOURCE_ROOT})
+set_tests_properties(cli_extract_kill_resumes PROPERTIES TIMEOUT 300)
+
+# match, home and the feature-quality sweep on the bundled sample and rendered pairs.
+hominglab_add_test(cli_homing_test SOURCES homing_commands_test.cpp DEPS hl_cli nlohmann_json::nlohmann_json)

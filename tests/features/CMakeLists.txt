@@ -4,3 +4,6 @@ hominglab_add_test(features_match_test SOURCES match_test.cpp sim_views.cpp DEPS
 hominglab_add_test(features_cache_test SOURCES cache_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
 hominglab_add_test(features_klt_test SOURCES klt_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
 hominglab_add_test(features_pipeline_test SOURCES pipeline_test.cpp sim_views.cpp DEPS hl_features hl_sim LABELS features)
+# The cache tests inspect the file with SQLite's C API, independently of the class under test.
+find_package(SQLite3 REQUIRED)
+target_link_libraries(features_cache_test PRIVATE SQLite::SQLite3)

@@ -87,3 +87,30 @@ TEST(Preset, KeysCoverEveryMethod) {
 
 }  // namespace
 }  // namespace hl
+
+namespace hl {
+namespace {
+
+TEST(Preset, BuiltinByNameEqualsTheFile) {
+  ASSERT_TRUE(builtinPresets().count("table-4.1"));
+  HomingOptions by_name;
+  by_name.hsv.tol = 0.1;  // the preset must set it back
+  by_name.rhsv.g_c = 0.1;
+  applyNamedPreset("table-4.1", by_name);
+  const HomingOptions from_file = loadPreset(test::sourceRoot() / "resources/presets/table-4.1.yaml");
+  EXPECT_DOUBLE_EQ(by_name.rhsv.g_c, from_file.rhsv.g_c);
+  EXPECT_DOUBLE_EQ(by_name.hsv.tol, from_file.hsv.tol);
+}
+
+TEST(Preset, UnknownNameListsTheBuiltins) {
+  HomingOptions o;
+  try {
+    applyNamedPreset("table-9.9", o);
+    FAIL() << "no error";
+  } catch (const DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("table-4.1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hl

@@ -1,0 +1,126 @@
+// The commands between images and homing vectors: match, home (one pair and all pairs) and
+// the feature-quality sweep of `bench features`.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "commands.h"
+#include "feature_quality.h"
+#include "homing/registry.h"
+#include "testing.h"
+
+namespace hl {
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "hominglab-cli");
+  std::ostringstream out, err;
+  const int code = cli::run(args, {out, err, nullptr});
+  return {code, out.str(), err.str()};
+}
+
+std::string lab() { return (test::sourceRoot() / "datasets/lab-stereo").string(); }
+
+TEST(HomeCommand, EveryMethodWithErrorsAgainstTruth) {
+  const auto r = cli({"home", lab(), "--home", "home", "--current", "g_0_1", "--method", "all", "--preset", "table-4.1",
+                      "--json", "--no-cache"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["methods"].size(), methodNames().size());
+  EXPECT_GT(j["matches"]["kept"].get<int>(), 20);
+  EXPECT_NEAR(j["truth"]["direction_deg"].get<double>(), 0.0, 1e-9);  // home lies straight ahead (+x)
+  EXPECT_NEAR(j["truth"]["distance_m"].get<double>(), 1.0, 1e-9);
+  for (const auto& m : j["methods"]) {
+    SCOPED_TRACE(m["method"].get<std::string>());
+    EXPECT_GE(m["seconds"].get<double>(), 0.0);
+    if (m["status"] == "ok") {
+      ASSERT_TRUE(m.contains("error"));
+      EXPECT_LE(m["error"]["direction_deg"].get<double>(), 180.0);
+    }
+  }
+  // The structure-based baseline is accurate on this pair.
+  for (const auto& m : j["methods"])
+    if (m["method"] == "rigid") {
+      EXPECT_LT(m["error"]["direction_deg"].get<double>(), 5.0);
+    }
+}
+
+TEST(HomeCommand, TableAndAllPairs) {
+  auto r = cli({"home", lab(), "--home", "home", "--current", "g_2_2", "--method", "hsv,rigid", "--no-cache"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("err_dir_deg"), std::string::npos);
+  EXPECT_NE(r.out.find("rigid"), std::string::npos);
+  EXPECT_EQ(r.out.find("goedeme"), std::string::npos);
+  test::TempDir tmp;  // each snapshot extracted once, then read from the cache
+  r = cli({"home", lab(), "--all-pairs", "--method", "rigid", "--features", "orb", "--json", "--cache",
+           (tmp.path() / "c.sqlite").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["pairs"].get<int>(), 11 * 10);
+  EXPECT_EQ(j["rows"].size(), 110u);
+}
+
+TEST(HomeCommand, BadInputIsExitTwoNamingTheProblem) {
+  auto r = cli({"home", lab(), "--home", "nope", "--current", "g_0_1", "--no-cache"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nope"), std::string::npos) << r.err;
+  r = cli({"home", lab(), "--home", "home", "--current", "g_0_1", "--method", "hsvv", "--no-cache"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("hsvv"), std::string::npos) << r.err;
+  r = cli({"home", lab(), "--home", "home", "--current", "g_0_1", "--preset", "table-9", "--no-cache"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("table-4.1"), std::string::npos) << r.err;
+  r = cli({"home", lab(), "--current", "g_0_1", "--no-cache"});
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(MatchCommand, WritesJsonAndTheFig2Drawing) {
+  test::TempDir tmp;
+  const auto json = tmp.path() / "m.json", png = tmp.path() / "m.png";
+  const auto r = cli({"match", lab(), "--home", "home", "--current", "g_0_0", "--out", json.string(), "--draw",
+                      png.string(), "--no-cache"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("correct by ground truth"), std::string::npos);
+  const auto j = nlohmann::json::parse(test::readText(json));
+  int kept = 0, graded_ok = 0;
+  for (const auto& m : j["matches"]) {
+    if (m["status"] != "kept") continue;
+    ++kept;
+    ASSERT_TRUE(m["home_feature"].contains("bearing_deg"));
+    if (m.contains("truth_error_deg") && m["truth_error_deg"].get<double>() < 1.0) ++graded_ok;
+  }
+  EXPECT_EQ(kept, j["kept"].get<int>());
+  EXPECT_GT(graded_ok, kept / 2);
+  const cv::Mat img = cv::imread(png.string());
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 800);
+  EXPECT_EQ(img.rows, 120 + 8 + 120);  // home above current with a gap
+}
+
+// Issue floor: at least 90 % correct upright-SIFT matches on lab pairs 0.5 m apart.
+TEST(FeatureQuality, UprightSiftFloorOnLabPairs) {
+  cli::QualitySweep s;
+  s.extractors = {"sift-upright"};
+  s.distances = {0.5};
+  s.rolls_deg = {0.0, 20.0};
+  s.pairs = 2;
+  s.sub_width = 160;
+  s.sub_height = 120;
+  const auto rows = cli::featureQuality(s);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_GE(rows[0].correct_share, 0.9);
+  EXPECT_GE(rows[0].kept, 20.0);
+  EXPECT_GE(rows[1].correct_share, 0.7);  // 20 degrees of roll: fewer, still mostly right
+  EXPECT_EQ(rows[1].roll_deg, 20.0);
+}
+
+}  // namespace
+}  // namespace hl
