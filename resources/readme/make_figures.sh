@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README figures: a rendered strip and panorama, and the GUI screenshot.
+# Regenerates the README figures: a rendered strip and panorama, a match drawing and the GUI screenshot.
 #   resources/readme/make_figures.sh [BUILD_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -13,3 +13,5 @@ cp "$tmp/fig/view_strip.png" "$here/strip-5x320x240.png"
 cp "$tmp/fig/view_pano.png" "$here/panorama-720x150.png"
 xvfb-run -a -s "-screen 0 1400x900x24" "$build/app/gui/hominglab" "$root/datasets/lab-stereo" \
   --select home-rolled --screenshot "$here/gui.png"
+"$build/app/cli/hominglab-cli" match "$root/datasets/lab-stereo" --home home-rolled --current g_0_0 --no-cache \
+  --draw "$here/matches-lab.png" >/dev/null

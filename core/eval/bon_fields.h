@@ -1,0 +1,88 @@
+#pragma once
+// The homing vector field experiment of seed 002 section 4 (EVALUATION.md item 3): for every
+// setting of the chosen sweeps, `trials` random landmark layouts; per layout and method the
+// field over the grid, its difference to the ideal field (eq. 5), its difference to the field
+// of the next layout (the pairwise comparison of Figs. 3-4: layouts 2k and 2k+1 form a pair),
+// and the target implied by the field (Fig. 5).
+//
+//   hl::BonFieldsOptions o;  o.trials = 40;  o.sweeps = {"compass"};
+//   hl::BonFieldsResult r = hl::runBonFields(o, ctx);   // throws hl::Cancelled when cancelled
+//   for (const hl::BonRow& row : r.rows) print(row.method, row.value, row.ideal->mean);
+//
+// Deterministic: simulation k of a setting uses the seed mix(mix(seed, bonSettingKey), k)
+// whatever the thread count; the simulations run in parallel, each writing its own slot, and
+// are summed in index order.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/bon_simulation.h"
+#include "eval/bon_sweeps.h"
+#include "eval/implied_target.h"
+#include "eval/statistics.h"
+#include "homing/homing_options.h"
+#include "jobs/progress.h"
+
+namespace hl {
+
+// The seed-002 methods: alv, predsearch (ALGORITHMS.md's squared cost), predsearch-abs (the
+// absolute cost, the variant that shows seed 002's robustness; see predsearch.h), grad-aw,
+// grad-nw, grad-kw.
+std::vector<std::string> bonMethodNames();
+// One of bonMethodNames() with `o` (predsearch-abs: o.predsearch with the absolute cost).
+// Throws std::invalid_argument for other names.
+std::unique_ptr<HomingMethod> makeBonMethod(const std::string& name, const HomingOptions& o);
+// Whether the method is a 1-degree search (run on predsearch_trials simulations only).
+bool isBonSearchMethod(const std::string& name);
+
+struct BonFieldsOptions {
+  int trials = 400;            // simulations (random landmark layouts) per setting (seed 002: 400)
+  int predsearch_trials = 20;  // of those, how many also run the PredSearchEDA variants (~150x slower)
+  std::uint64_t seed = 2002;   // base seed of all simulations
+  int threads = 0;             // worker threads (0 = all cores); results do not depend on it
+  std::vector<std::string> methods = bonMethodNames();  // among bonMethodNames()
+  std::vector<std::string> sweeps = bonSweepNames();    // among bonSweepNames()
+  BonSimOptions sim;                                    // geometry: landmarks at 5-20 m, 10 x 10 m grid at 0.2 m
+  ImpliedTargetOptions target;                          // how the implied target is found
+  HomingOptions homing;                                 // the methods' options (the papers' values)
+  bool timings = true;        // false: every time is written as 0, so runs give identical bytes
+  std::string check() const;  // empty if valid, else what is wrong
+};
+
+// One method in one setting.
+struct BonRow {
+  std::string method, sweep, variable;
+  double value = 0.0;                // of the swept variable
+  int trials = 0;                    // simulations of this method here
+  std::optional<Summary> ideal_deg;  // field difference to the ideal field, per simulation
+  std::optional<Summary> pair_deg;   // field difference between the two fields of a pair
+  std::optional<Summary> target_m;   // distance of the implied target from home, per simulation
+  double return_ratio = 0.0;         // mean share of walks ending within target.return_radius of home
+  double failed_share = 0.0;         // share of grid vectors the method could not compute
+  double seconds = 0.0;              // compute time of this method's vectors (0 without timings)
+  long long vectors = 0;             // vectors computed
+};
+
+struct BonFieldsResult {
+  BonFieldsOptions options;
+  std::vector<BonRow> rows;  // sweep by sweep, value by value, method by method
+  double seconds = 0.0;      // wall time of the run (0 without timings)
+};
+
+// Throws std::invalid_argument for invalid options and hl::Cancelled when ctx is cancelled.
+// Reports progress (from one thread at a time) through ctx.
+BonFieldsResult runBonFields(const BonFieldsOptions& o, const JobContext& ctx = {});
+
+// Seed 002 Fig. 2: one layout of 20 landmarks with 30 % wrong correspondences and the field
+// of Gradient-NW (or of the first method when grad-nw is not among o.methods).
+struct BonExample {
+  std::string method;
+  BonScenario scenario;
+  VectorField field;
+};
+BonExample bonExample(const BonFieldsOptions& o);
+
+}  // namespace hl

@@ -1,0 +1,67 @@
+#include "eval/bon_fields_experiment.h"
+
+#include <limits>
+
+#include "eval/bon_fields_report.h"
+#include "eval/number_format.h"
+
+namespace hl {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+}  // namespace
+
+BonFieldsOptions bonFieldsOptions(const ExperimentArgs& a) {
+  BonFieldsOptions o;
+  o.trials = static_cast<int>(a.integer("trials", 1, 1000000));
+  o.predsearch_trials = static_cast<int>(a.integer("predsearch-trials", 0, 1000000));
+  o.seed = static_cast<std::uint64_t>(a.integer("seed", 0, std::numeric_limits<long long>::max()));
+  o.threads = a.threads;
+  o.methods = a.list("methods");
+  o.sweeps = a.list("sweeps");
+  o.sim.grid_step = a.number("grid-step", 1e-3, 1e3);
+  o.target.return_radius = a.number("return-radius", 1e-6, 1e6);
+  o.timings = !a.flag("no-timings");
+  if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
+  return o;
+}
+
+Experiment bonFieldsExperiment() {
+  const BonFieldsOptions d;
+  Experiment e;
+  e.name = "bon-fields";
+  e.summary = "seed 002 section 4: homing vector fields of the bearing-only methods under landmark uncertainty";
+  e.options = {
+      {"trials", std::to_string(d.trials), "random landmark layouts per setting (seed 002: 400)", false},
+      {"predsearch-trials", std::to_string(d.predsearch_trials),
+       "of those, how many also run the 1-degree PredSearchEDA variants (~150x the time per vector)", false},
+      {"seed", std::to_string(d.seed), "base seed of every simulation", false},
+      {"methods", joined(d.methods), "comma-separated, among " + joined(bonMethodNames()), false},
+      {"sweeps", joined(d.sweeps), "comma-separated, among " + joined(bonSweepNames()), false},
+      {"grid-step", formatShort(d.sim.grid_step),
+       "m, grid resolution over the 10 x 10 m area (seed 002: 0.2, i.e. 51 x 51 cells)", false},
+      {"return-radius", formatShort(d.target.return_radius),
+       "m: a walk along the field that ends this close to home has returned", false},
+      {"no-timings", "false", "write every time as 0 (byte-identical output from run to run)", true},
+  };
+  e.run = [](const ExperimentArgs& a, const JobContext& ctx) {
+    const BonFieldsOptions o = bonFieldsOptions(a);
+    const BonFieldsResult r = runBonFields(o, ctx);
+    ctx.throwIfCancelled();
+    ExperimentOutput out;
+    out.files.push_back({"bon-fields.csv", bonFieldsCsv(r)});
+    out.files.push_back({"bon-fields.json", bonFieldsJson(r)});
+    for (auto& f : bonFieldsFigures(r, bonExample(o))) out.files.push_back(std::move(f));
+    out.summary = bonFieldsSummary(r);
+    return out;
+  };
+  return e;
+}
+
+}  // namespace hl

@@ -1,0 +1,49 @@
+#include "eval/bon_sweeps.h"
+
+#include <stdexcept>
+
+#include "eval/number_format.h"
+#include "geometry/angles.h"
+
+namespace hl {
+
+std::vector<std::string> bonSweepNames() { return {"landmarks", "compass", "wrong", "wrong-compass10"}; }
+
+std::vector<BonSetting> bonSweep(const std::string& name, const BonSimOptions& base) {
+  std::vector<BonSetting> out;
+  auto add = [&](const char* variable, double value, int landmarks, double compass_deg, double wrong_percent) {
+    BonSetting s;
+    s.sweep = name;
+    s.variable = variable;
+    s.value = value;
+    s.sim = base;
+    s.sim.landmarks = landmarks;
+    s.sim.compass_sigma = deg2rad(compass_deg);
+    s.sim.wrong_fraction = wrong_percent / 100.0;
+    out.push_back(s);
+  };
+  if (name == "landmarks") {
+    for (int n : {5, 10, 25, 50, 75, 100}) add("landmarks", n, n, 0, 0);
+  } else if (name == "compass") {
+    for (double sd : {0, 2, 4, 7, 10, 13, 16}) add("compass_sd_deg", sd, 25, sd, 0);
+  } else if (name == "wrong" || name == "wrong-compass10") {
+    const double compass = name == "wrong" ? 0.0 : 10.0;
+    for (double w : {0, 10, 15, 20, 25, 30, 40, 50}) add("wrong_percent", w, 25, compass, w);
+  } else {
+    std::string known;
+    for (const auto& n : bonSweepNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown sweep '" + name + "'; known: " + known);
+  }
+  return out;
+}
+
+std::uint64_t bonSettingKey(const BonSetting& s) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
+  for (char c : s.sweep + "=" + formatShort(s.value)) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+}  // namespace hl

@@ -1,0 +1,146 @@
+// The bon-fields experiment: seed 002 section 4.2's findings, loosely, over enough random
+// layouts with a fixed seed (on a 0.5 m grid to stay fast; the field is the same function
+// sampled more coarsely), and identical output for any thread count.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "eval/bon_fields.h"
+#include "eval/bon_fields_report.h"
+
+namespace hl {
+namespace {
+
+using Rows = std::map<std::pair<std::string, double>, BonRow>;  // (method, value) -> row
+
+Rows run(const std::string& sweep, const std::vector<std::string>& methods, int trials, int search_trials = 0,
+         double grid_step = 0.5) {
+  BonFieldsOptions o;
+  o.sweeps = {sweep};
+  o.methods = methods;
+  o.trials = trials;
+  o.predsearch_trials = search_trials;
+  o.sim.grid_step = grid_step;
+  o.target.start_stride =
+      std::max(1, static_cast<int>(std::lround(1.0 / grid_step)));  // starts 1 m apart, as on the full grid
+  const BonFieldsResult r = runBonFields(o);
+  Rows rows;
+  for (const auto& row : r.rows) {
+    EXPECT_TRUE(row.ideal_deg.has_value()) << row.method << " " << row.value;
+    rows[{row.method, row.value}] = row;
+  }
+  std::printf("[ measured ] %s:\n%s", sweep.c_str(), bonFieldsSummary(r).c_str());
+  return rows;
+}
+
+double ideal(const Rows& r, const std::string& m, double v) { return r.at({m, v}).ideal_deg->mean; }
+double target(const Rows& r, const std::string& m, double v) { return r.at({m, v}).target_m->median; }
+
+const std::vector<std::string> kFast = {"alv", "grad-aw", "grad-nw", "grad-kw"};
+
+TEST(BonFields, WithoutErrorsAllMethodsLeadHome) {
+  const Rows r = run("landmarks", kFast, 10);
+  for (const auto& m : kFast)
+    for (double n : {5.0, 25.0, 100.0}) {
+      EXPECT_LT(ideal(r, m, n), 30.0) << m << " " << n;  // well below 90: convex
+      EXPECT_LT(target(r, m, n), 0.1) << m << " " << n;  // the target is home
+      EXPECT_GT(r.at({m, n}).return_ratio, 0.95) << m << " " << n;
+    }
+  // More landmarks, more alike fields (Fig. 3): pairwise differences shrink.
+  for (const auto& m : kFast) EXPECT_LT(r.at({m, 100.0}).pair_deg->mean, r.at({m, 5.0}).pair_deg->mean) << m;
+}
+
+TEST(BonFields, WithCompassNoiseOnlineAlvIsBestAndGradientAwClose) {
+  const Rows r = run("compass", kFast, 16);
+  for (const auto& m : kFast) EXPECT_GT(ideal(r, m, 16), ideal(r, m, 0) + 2.0) << m;  // noise hurts everyone
+  for (double sd : {10.0, 16.0}) {
+    for (const char* other : {"grad-nw", "grad-kw"}) {
+      EXPECT_LT(ideal(r, "alv", sd), ideal(r, other, sd)) << other << " at " << sd;
+      EXPECT_LT(ideal(r, "grad-aw", sd), ideal(r, other, sd)) << other << " at " << sd;  // "clearly inferior"
+    }
+    EXPECT_LT(ideal(r, "grad-aw", sd), 1.5 * ideal(r, "alv", sd)) << sd;  // "almost as good"
+  }
+}
+
+TEST(BonFields, WithWrongMatchesGradientNwAndPredSearchDegradeLeast) {
+  const std::vector<std::string> methods = {"alv", "predsearch-abs", "grad-aw", "grad-nw", "grad-kw"};
+  const Rows r = run("wrong", methods, 16, 6, /*grid_step=*/1.0);  // a 1 m grid: the 1-degree search is slow
+  auto degradation = [&](const std::string& m) { return ideal(r, m, 40) - ideal(r, m, 0); };
+  for (const char* robust : {"grad-nw", "predsearch-abs"})
+    for (const char* fragile : {"alv", "grad-aw"}) {
+      EXPECT_LT(degradation(robust), degradation(fragile)) << robust << " vs " << fragile;
+      EXPECT_LT(target(r, robust, 40), target(r, fragile, 40)) << robust << " vs " << fragile;  // Fig. 5
+    }
+  for (const auto& m : methods) EXPECT_GT(target(r, m, 40), target(r, m, 0)) << m;
+}
+
+TEST(BonFields, WithBothErrorsGradientNwStaysAheadOfGradientAw) {
+  // Seed 002 Fig. 4-C: Gradient-NW (and PredSearchEDA) ahead of the others. Here Gradient-NW
+  // is clearly ahead of Gradient-AW, while Online-ALV stays level with it (reported, not tested).
+  const Rows r = run("wrong-compass10", kFast, 12);
+  for (double w : {30.0, 40.0, 50.0}) {
+    EXPECT_LT(ideal(r, "grad-nw", w), ideal(r, "grad-aw", w)) << w;
+    EXPECT_LT(target(r, "grad-nw", w), target(r, "grad-aw", w)) << w;
+  }
+  for (const auto& m : kFast) EXPECT_GT(ideal(r, m, 40), ideal(r, m, 0)) << m;  // wrong matches still hurt
+}
+
+TEST(BonFields, SameBytesForAnyThreadCount) {
+  BonFieldsOptions o;
+  o.sweeps = {"wrong"};
+  o.methods = {"alv", "predsearch", "grad-kw"};
+  o.trials = 5;  // odd: the last layout has no pair
+  o.predsearch_trials = 2;
+  o.sim.grid_step = 1.0;
+  o.timings = false;
+  o.threads = 1;
+  const BonFieldsResult one = runBonFields(o);
+  o.threads = 2;
+  const BonFieldsResult two = runBonFields(o);
+  EXPECT_EQ(bonFieldsCsv(one), bonFieldsCsv(two));
+  const BonExample ex = bonExample(o);
+  const auto f1 = bonFieldsFigures(one, ex), f2 = bonFieldsFigures(two, ex);
+  ASSERT_EQ(f1.size(), f2.size());
+  for (size_t k = 0; k < f1.size(); ++k) EXPECT_EQ(f1[k].content, f2[k].content) << f1[k].name;
+  for (const auto& row : one.rows) {
+    EXPECT_EQ(row.trials, row.method == "predsearch" ? 2 : 5);
+    EXPECT_EQ(row.pair_deg->n, row.method == "predsearch" ? 1u : 2u);
+    EXPECT_EQ(row.seconds, 0.0);
+  }
+  // Another seed gives other layouts.
+  o.seed = 7;
+  EXPECT_NE(bonFieldsCsv(runBonFields(o)), bonFieldsCsv(one));
+}
+
+TEST(BonFields, RejectsBadOptionsAndStopsWhenCancelled) {
+  BonFieldsOptions o;
+  o.methods = {"alv", "hsv"};
+  EXPECT_NE(o.check().find("hsv"), std::string::npos);
+  EXPECT_THROW(runBonFields(o), std::invalid_argument);
+  o.methods = {"alv"};
+  o.sweeps = {"tilt"};
+  EXPECT_NE(o.check().find("tilt"), std::string::npos);
+  o.sweeps = {"compass"};
+  o.trials = 0;
+  EXPECT_NE(o.check().find("trials"), std::string::npos);
+  o.trials = 2;
+  CancelFlag stop{true};
+  EXPECT_THROW(runBonFields(o, JobContext(&stop, {})), Cancelled);
+  // Cancelled while running (from the first progress report): stops, returns nothing.
+  CancelFlag later{false};
+  int reports = 0;
+  o.trials = 40;
+  o.sim.grid_step = 1.0;
+  const JobContext ctx(&later, [&](double, std::string_view) {
+    ++reports;
+    later = true;
+  });
+  EXPECT_THROW(runBonFields(o, ctx), Cancelled);
+  EXPECT_LT(reports, 7 * 20);  // not every task ran
+}
+
+}  // namespace
+}  // namespace hl
