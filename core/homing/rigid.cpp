@@ -8,6 +8,8 @@ namespace hl {
 std::string RigidOptions::check() const {
   std::ostringstream e;
   if (const std::string r = ransac.check(); !r.empty()) e << "ransac: " << r << "; ";
+  if (const std::string r = noise.check(); !r.empty()) e << "noise: " << r << "; ";
+  if (!(gate > 0) || !std::isfinite(gate)) e << "gate must be positive; ";
   if (min_matches < 2) e << "min_matches must be >= 2; ";
   if (min_inliers < 2) e << "min_inliers must be >= 2; ";
   std::string s = e.str();
@@ -20,7 +22,6 @@ HomingVector RigidMethod::run(const HomingInput& in) const {
   const Eigen::Matrix3d lc = o_.level ? tiltToLevel(in.current_tilt.value_or(Tilt{})) : Eigen::Matrix3d::Identity();
   std::vector<MatchFlags> flags(in.matches.size());
   std::vector<Eigen::Vector2d> h, c;
-  std::vector<double> range;
   std::vector<size_t> index;
   for (size_t i = 0; i < in.matches.size(); ++i) {
     const auto ph = pointOf(in.matches[i].home), pc = pointOf(in.matches[i].current);
@@ -30,7 +31,6 @@ HomingVector RigidMethod::run(const HomingInput& in) const {
     }
     h.push_back((lh * *ph).head<2>());
     c.push_back((lc * *pc).head<2>());
-    range.push_back(c.back().norm());
     index.push_back(i);
   }
   if (static_cast<int>(h.size()) < o_.min_matches) {
@@ -40,7 +40,7 @@ HomingVector RigidMethod::run(const HomingInput& in) const {
     v.flags = std::move(flags);
     return v;
   }
-  const auto fit = ransacPlanarMotion(h, c, range, o_.ransac);
+  const auto fit = ransacPlanarMotionWeighted(h, c, o_.noise, o_.gate, o_.ransac);
   if (!fit || fit->inliers < o_.min_inliers) {
     HomingVector v = failure(HomingStatus::Degenerate, "no rigid motion with enough inliers", in.matches.size());
     v.flags = std::move(flags);

@@ -4,6 +4,10 @@
 // frame (both views levelled by their IMU tilt when given). Not from the seeds
 // (ALGORITHMS.md section 6): the best a depth-based method can do with perfect matches,
 // the reference HSV/RHSV are measured against.
+// The inlier gate and the fit weight each match by its range-sensor covariance (RangeNoise:
+// poor along the ray, growing with range squared; good across it), i.e. the Umeyama/Kabsch
+// fit generalised to anisotropic noise; it equals Kabsch on perfect data. An unweighted fit
+// is ruled by far points' depth errors (rgbd-office-5: heading 4 deg, direction 26 deg off).
 //
 //   hl::RigidMethod rigid;
 //   hl::HomingVector v = rigid.compute(input);   // direction, metric distance, heading change
@@ -19,7 +23,9 @@
 namespace hl {
 
 struct RigidOptions {
-  RigidRansacOptions ransac;  // 200 samples, 0.1 m + 3 % of range, fixed seed
+  RigidRansacOptions ransac;  // 200 samples, fixed seed (threshold, threshold_per_m: HSV's, unused here)
+  RangeNoise noise;           // point noise: 0.02 m + 0.005 m/m^2 along the ray, 0.3 deg across
+  double gate = 9.21;         // inlier: squared Mahalanobis residual <= gate (chi-square 2 dof, 99 %)
   bool level = true;          // level both views by their IMU tilt
   int min_matches = 3;        // fewer usable matches -> too-few-matches
   int min_inliers = 3;        // fewer inliers -> degenerate

@@ -2,11 +2,16 @@
 // EuRoC IMU files, and the frame conventions behind them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "dataset/errors.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_imu.h"
+#include "dataset/import_rgbd_poses.h"
 #include "dataset/import_tum.h"
 #include "dataset/load.h"
+#include "dataset/view.h"
 #include "geometry/angles.h"
 #include "import_fixtures.h"
 #include "testing.h"
@@ -33,6 +38,62 @@ TEST(CameraPose, LevelForwardCameraIsZeroHeadingAndTilt) {
   p = robotPoseFromCamera(down, {0, 0, 0}, PoseWorld::YDown);
   EXPECT_NEAR(p.tilt.pitch, deg2rad(10), 1e-12);
   EXPECT_NEAR(p.tilt.roll, 0, 1e-12);
+}
+
+TEST(CameraPose, PixelDepthAndPoseGiveTheWorldPointForAnyRotation) {
+  // The whole chain a depth method relies on: a world point seen by a camera with pose T_wc,
+  // back-projected by the rgbd ViewSpec (robot frame) and mapped by Pose::robotToWorld (the
+  // heading/roll/pitch decomposition of the importer), is that world point in our frame.
+  const ViewSpec spec = rgbdView(RgbdCamera{{518.0, 519.0, 325.5, 253.5}, 0.001, PoseWorld::YDown}, 640, 480);
+  const Eigen::Quaterniond qs[] = {
+      Eigen::Quaterniond(0.966741, -0.02707, -0.250946, -0.0412848).normalized(),  // rgbd-office-5 frame 5
+      Eigen::Quaterniond(Eigen::AngleAxisd(deg2rad(70), Eigen::Vector3d(0.3, -1, 0.2).normalized())),
+      Eigen::Quaterniond(Eigen::AngleAxisd(deg2rad(-150), Eigen::Vector3d(-0.1, 1, 0.4).normalized()))};
+  const Eigen::Vector3d t_wc(-1.5, -0.3, 1.6);
+  for (const PoseWorld world : {PoseWorld::YDown, PoseWorld::ZUp})
+    for (const auto& q : qs) {
+      const Pose pose = robotPoseFromCamera(q, t_wc, world);
+      const Eigen::Matrix3d m = world == PoseWorld::YDown ? opticalToRobot() : Eigen::Matrix3d::Identity();
+      for (const Eigen::Vector3d& cam : {Eigen::Vector3d(0.4, -0.3, 2.0), Eigen::Vector3d(-1.1, 0.6, 6.5)}) {
+        const Eigen::Vector3d file_world = q * cam + t_wc;
+        const cv::Point2d px(518.0 * cam.x() / cam.z() + 325.5, 519.0 * cam.y() / cam.z() + 253.5);
+        const auto robot = spec.point(px, static_cast<float>(cam.z()));
+        ASSERT_TRUE(robot);
+        // float depth: 1e-7 relative
+        EXPECT_LT((pose.robotToWorld(*robot) - m * file_world).norm(), 1e-5) << cam.transpose();
+      }
+    }
+}
+
+TEST(ImportRgbdPoses, OfficeDepthOfOneFrameReappearsInTheNextThroughTheTruthPoses) {
+  // Numerical check of the conventions on the real sample: pixels of frame A with depth, taken
+  // to the world with A's pose and into frame B with B's, land where B measures the same depth.
+  HL_REQUIRE_SHARED(dir, "rgbd-office-5");
+  const Dataset ds = loadDataset(dir);
+  ASSERT_EQ(ds.snapshots.size(), 5u);
+  const PinholeIntrinsics& k = ds.views[0].pinhole;
+  for (const auto& [a, b] : {std::pair{3, 4}, std::pair{1, 2}}) {
+    const View va = loadViews(ds, ds.snapshots[static_cast<size_t>(a)])[0];
+    const View vb = loadViews(ds, ds.snapshots[static_cast<size_t>(b)])[0];
+    const Pose& pa = *ds.snapshots[static_cast<size_t>(a)].ground_truth;
+    const Pose& pb = *ds.snapshots[static_cast<size_t>(b)].ground_truth;
+    std::vector<double> rel;
+    for (int v = 20; v < 460; v += 10)
+      for (int u = 20; u < 620; u += 10) {
+        const auto p = va.point(cv::Point2d(u, v));
+        if (!p || p->norm() > 4.5) continue;  // the Kinect's accurate range
+        const Eigen::Vector3d o = opticalToRobot().transpose() * pb.worldToRobot(pa.robotToWorld(*p));
+        if (o.z() < 0.5) continue;
+        const auto d = vb.depthAt(cv::Point2d(k.fx * o.x() / o.z() + k.cx, k.fy * o.y() / o.z() + k.cy));
+        if (d) rel.push_back(std::abs(*d - o.z()) / o.z());
+      }
+    ASSERT_GT(rel.size(), 500u) << a << " -> " << b;
+    std::nth_element(rel.begin(), rel.begin() + static_cast<long>(rel.size() / 2), rel.end());
+    std::printf("[ measured ] frame %d -> %d: median depth disagreement %.2f %% over %zu pixels\n", a + 1, b + 1,
+                100 * rel[rel.size() / 2], rel.size());
+    // Measured 0.75 and 1.3 %; with the two poses swapped 14 and 41 %.
+    EXPECT_LT(rel[rel.size() / 2], 0.03) << a << " -> " << b;
+  }
 }
 
 TEST(Imu, TiltFromAccelerationFollowsTheRobotConvention) {

@@ -120,7 +120,7 @@ TEST(EndToEnd, LabStereoRolledHome) {
 }
 
 // Real data: all ordered pairs of five hand-held RGB-D frames (ground truth projected onto
-// the ground plane, no IMU). Measured: rigid median direction error 26 degrees, heading 4.1
+// the ground plane, no IMU). Measured: rigid median direction error 4.7 degrees, heading 0.9
 // (README); the bounds leave margin and fail if the pipeline regresses.
 TEST(RealData, RgbdOffice5RigidDirectionAndHeading) {
   HL_REQUIRE_SHARED(root, "rgbd-office-5");
@@ -140,8 +140,8 @@ TEST(RealData, RgbdOffice5RigidDirectionAndHeading) {
       heading.push_back(*r.errors->heading_change);
     }
   ASSERT_EQ(direction.size(), 20u);
-  EXPECT_LT(median(direction), deg2rad(35.0));
-  EXPECT_LT(median(heading), deg2rad(6.0));
+  EXPECT_LT(median(direction), deg2rad(10.0));
+  EXPECT_LT(median(heading), deg2rad(2.0));
 }
 
 }  // namespace
