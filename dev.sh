@@ -65,6 +65,8 @@ run_app() {
   fi
   echo "dev.sh: no display; describing $data with the batch tool instead of opening the GUI" >&2
   "$BUILD_DIR/app/cli/hominglab-cli" info "$data" --table
+  echo; echo "dev.sh: every homing method from cell g_0_0 to the home, against ground truth" >&2
+  "$BUILD_DIR/app/cli/hominglab-cli" home "$data" --home home --current g_0_0 --method all --preset table-4.1
 }
 
 case "${1:-}" in
