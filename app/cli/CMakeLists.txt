@@ -8,13 +8,16 @@ hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
     extract_command.cpp
     feature_flags.cpp
     feature_quality.cpp
+    field_command.cpp
     home_command.cpp
     info_command.cpp
     match_command.cpp
+    merge_command.cpp
     parse.cpp
+    playback_command.cpp
     simulate_command.cpp
     snapshot_lookup.cpp
-  DEPS hl_dataset hl_sim hl_features hl_homing hl_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPS hl_dataset hl_sim hl_features hl_homing hl_playback hl_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(hominglab-cli main.cpp)
 target_link_libraries(hominglab-cli PRIVATE hl_cli)

@@ -23,7 +23,10 @@ const Command kCommands[] = {
     {"match", "match features between a home and a current snapshot; JSON and a drawing", runMatch},
     {"home", "homing vectors of one or all methods for a home/current pair", runHome},
     {"bench", "measure speed and quality (bench features)", runBench},
-    {"experiment", "run one of the papers' experiments (bon-fields, ...)", runExperiment},
+    {"field", "homing vector fields over a grid database: AAE, return ratio, quiver plots", runField},
+    {"playback", "closed-loop homing run in a synthetic world or on a grid database", runPlayback},
+    {"experiment", "run one of the papers' experiments (rhsv-tilt, bon-fields, ...)", runExperiment},
+    {"merge", "join the shards of a field or experiment run (--shard K/N) into one result", runMerge},
 };
 
 void usage(std::ostream& o) {

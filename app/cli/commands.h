@@ -42,6 +42,9 @@ int runMatch(const std::vector<std::string>& args, Io io);
 int runHome(const std::vector<std::string>& args, Io io);
 int runBench(const std::vector<std::string>& args, Io io);
 int runExperiment(const std::vector<std::string>& args, Io io);
+int runField(const std::vector<std::string>& args, Io io);
+int runPlayback(const std::vector<std::string>& args, Io io);
+int runMerge(const std::vector<std::string>& args, Io io);
 
 // The options of commands that open a dataset (--format, --spacing, ...), bound to one struct.
 struct LoadFlags {

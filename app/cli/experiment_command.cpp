@@ -1,13 +1,17 @@
 // hominglab-cli experiment NAME [options] --out DIR: one of the papers' experiments from the
 // registry of core/eval (eval/experiments.h). Each experiment's options become --flags here;
 // the results (CSV, JSON, SVG) are computed first and written last, each file atomically, so
-// an interrupted run (Ctrl-C: exit 130) writes nothing.
+// an interrupted run (Ctrl-C: exit 130) writes no results. Experiments made of trials keep a
+// journal of finished trials in the output folder: rerunning the same command resumes, and
+// --shard K/N runs every N-th trial and writes a shard file for `hominglab-cli merge`.
 #include <deque>
 #include <mutex>
 #include <ostream>
 
 #include "commands.h"
+#include "dataset/native_format.h"
 #include "eval/experiments.h"
+#include "eval/journal.h"
 #include "parse.h"
 
 namespace hl::cli {
@@ -59,6 +63,14 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
+  std::string shard_text;
+  bool restart = false;
+  if (e->byUnits()) {
+    app.add_option("--shard", shard_text,
+                   "K/N: run only trials k with k mod N = K-1 and write " + name +
+                       "-shard-K-of-N.json for `hominglab-cli merge`");
+    app.add_flag("--restart", restart, "discard the journal of an earlier interrupted run instead of resuming it");
+  }
   std::vector<std::string> sub(args.begin() + 1, args.end());
   sub[0] = app.get_name();
   if (auto rc = parseArgs(app, sub, io)) return *rc;
@@ -78,14 +90,50 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
       last_percent = percent;
       io.err << "\r" << name << ": " << percent << " % (" << what << ")      " << std::flush;
     });
-    const ExperimentOutput out = e->run(a, ctx);
+    if (!e->byUnits()) {
+      const ExperimentOutput out = runExperiment(*e, a, nullptr, ctx);
+      if (!quiet) io.err << "\n";
+      ctx.throwIfCancelled();
+      writeExperimentOutput(out_dir, out);
+      io.out << out.summary << "wrote " << out.files.size() << " files to " << out_dir << "\n";
+      return kExitOk;
+    }
+    int shard = 0, shards = 1;
+    if (!shard_text.empty()) {
+      const auto [k, n] = parseShard(shard_text, "--shard");
+      shard = k - 1;
+      shards = n;
+    }
+    const std::string stem = shards > 1 ? name + "-shard-" + std::to_string(shard + 1) + "-of-" + std::to_string(shards)
+                                        : name;
+    const std::filesystem::path journal_path = std::filesystem::path(out_dir) / ("." + stem + ".journal");
+    if (restart) std::filesystem::remove(journal_path);
+    Journal journal(journal_path, e->name + " " + argsJson(a));
+    if (journal.resumed() > 0 && !quiet)
+      io.err << name << ": resuming, " << journal.resumed() << " trials already done (" << journal_path.string()
+             << ")\n";
+    if (shards > 1) {
+      const std::string text = runExperimentShard(*e, a, shard, shards, &journal, ctx);
+      if (!quiet) io.err << "\n";
+      const std::filesystem::path file = std::filesystem::path(out_dir) / (stem + ".json");
+      writeFileAtomic(file, text);
+      journal.remove();
+      io.out << "wrote shard " << shard + 1 << "/" << shards << " to " << file.string()
+             << "; join all shards with: hominglab-cli merge --out DIR SHARD_FILES...\n";
+      return kExitOk;
+    }
+    const ExperimentOutput out = runExperiment(*e, a, &journal, ctx);
     if (!quiet) io.err << "\n";
-    ctx.throwIfCancelled();
     writeExperimentOutput(out_dir, out);
+    journal.remove();
     io.out << out.summary << "wrote " << out.files.size() << " files to " << out_dir << "\n";
     return kExitOk;
   } catch (const Cancelled&) {
-    io.err << "\ninterrupted: nothing written to " << out_dir << "\n";
+    if (e->byUnits())
+      io.err << "\ninterrupted: no results written to " << out_dir
+             << "; finished trials are journalled there, rerun the same command to resume\n";
+    else
+      io.err << "\ninterrupted: nothing written to " << out_dir << "\n";
     return kExitInterrupted;
   } catch (...) {
     return reportException(app.get_name(), io);

@@ -70,4 +70,13 @@ std::pair<int, int> parseSize(const std::string& text, const std::string& option
   return {static_cast<int>(*a), static_cast<int>(*b)};
 }
 
+std::pair<int, int> parseShard(const std::string& text, const std::string& option) {
+  const size_t slash = text.find('/');
+  const auto k = parseInteger(text.substr(0, slash)),
+             n = slash == std::string::npos ? std::nullopt : parseInteger(text.substr(slash + 1));
+  if (!k || !n || *n < 1 || *k < 1 || *k > *n || *n > 1000000)
+    throw CLI::ValidationError(option, "'" + text + "' is not K/N with 1 <= K <= N (e.g. 3/8)");
+  return {static_cast<int>(*k), static_cast<int>(*n)};
+}
+
 }  // namespace hl::cli

@@ -23,6 +23,8 @@ int reportException(const std::string& command, Io io);
 
 // "3x4" -> {3, 4}; "1.5,2" -> {1.5, 2}. Throw CLI::ValidationError with the option's name.
 std::pair<int, int> parseSize(const std::string& text, const std::string& option);
+// "3/8" -> {3, 8}: shard K (1-based) of N. Throws CLI::ValidationError naming the option.
+std::pair<int, int> parseShard(const std::string& text, const std::string& option);
 std::vector<double> parseNumbers(const std::string& text, const std::string& option, size_t min_count,
                                  size_t max_count);
 

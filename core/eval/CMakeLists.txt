@@ -1,5 +1,6 @@
-# Evaluation: statistics, landmark simulations and vector fields, SVG figures, and the papers'
-# experiments behind a registry (experiments.h).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+# Evaluation: statistics, landmark simulations, vector fields over grid databases, playback
+# outputs, SVG figures, and the papers' experiments behind a registry (experiments.h).
 hominglab_add_library(hl_eval
   SOURCES
     bon_fields.cpp
@@ -7,13 +8,23 @@ hominglab_add_library(hl_eval
     bon_fields_report.cpp
     bon_simulation.cpp
     bon_sweeps.cpp
+    closed_loop_report.cpp
+    closed_loop_trials.cpp
     experiment_output.cpp
+    experiment_units.cpp
     experiments.cpp
+    field_image.cpp
+    field_report.cpp
+    grid_field.cpp
     implied_target.cpp
+    journal.cpp
     number_format.cpp
+    omni_structure_experiment.cpp
+    playback_output.cpp
     plots.cpp
+    rhsv_experiments.cpp
     statistics.cpp
     svg.cpp
     vector_field.cpp
-  DEPS hl_homing hl_dataset hl_geometry hl_jobs Eigen3::Eigen
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  DEPS hl_playback hl_features hl_homing hl_dataset hl_geometry hl_jobs Eigen3::Eigen
+  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc)

@@ -4,11 +4,14 @@
 
 #include "dataset/csv.h"
 #include "eval/bon_fields_experiment.h"
+#include "eval/omni_structure_experiment.h"
+#include "eval/rhsv_experiments.h"
 
 namespace hl {
 
 const std::vector<Experiment>& experiments() {
-  static const std::vector<Experiment> kAll = {bonFieldsExperiment()};
+  static const std::vector<Experiment> kAll = {bonFieldsExperiment(), rhsvTiltExperiment(), rhsvClutterExperiment(),
+                                               omniStructureExperiment()};
   return kAll;
 }
 

@@ -11,6 +11,15 @@
 //
 // Adding one: write `Experiment myExperiment()` in its own file of core/eval (see
 // bon_fields_experiment.h) and append it to the list in experiments.cpp.
+//
+// Experiments made of independent trials declare them as units instead of a `run`: then a
+// run can be resumed after a kill (finished units are journalled), split over machines
+// (--shard K/N, then `hominglab-cli merge`), and parallelised over units:
+//
+//   e.units = [](const ExperimentArgs& a) { return 3 * int(a.integer("trials", 1, 1000)); };
+//   e.run_unit = [](const ExperimentArgs& a, int unit, const JobContext& ctx) { return csvRowsOf(unit); };
+//   e.report = [](const ExperimentArgs& a, const std::vector<std::string>& rows) { return outputs(rows); };
+//   hl::ExperimentOutput out = hl::runExperiment(e, a, &journal, ctx);   // all units, then report
 
 #include <functional>
 #include <map>
@@ -46,7 +55,17 @@ struct Experiment {
   std::string name;     // e.g. "bon-fields"
   std::string summary;  // one line: what it reproduces
   std::vector<ExperimentOption> options;
-  std::function<ExperimentOutput(const ExperimentArgs&, const JobContext&)> run;
+  std::function<ExperimentOutput(const ExperimentArgs&, const JobContext&)> run;  // whole runs
+
+  // Unit-based experiments (all three set, `run` left empty). run_unit must be deterministic
+  // given (args, unit) whatever runs beside it (seed each unit from the seed and the unit
+  // number) and must not use more than one thread itself; it returns the unit's rows as
+  // text (the experiment's own CSV rows, no header). report gets every unit's text in unit
+  // order and builds the files.
+  std::function<int(const ExperimentArgs&)> units;
+  std::function<std::string(const ExperimentArgs&, int unit, const JobContext&)> run_unit;
+  std::function<ExperimentOutput(const ExperimentArgs&, const std::vector<std::string>& rows)> report;
+  bool byUnits() const { return static_cast<bool>(units); }
 };
 
 const std::vector<Experiment>& experiments();
@@ -55,5 +74,28 @@ std::string experimentNames();  // "bon-fields, ..." for messages
 
 // Every declared option at its default value.
 ExperimentArgs defaultArgs(const Experiment& e);
+
+// The options as a canonical JSON object text (sorted keys): what identifies a run in
+// journals, shard files and the outputs' JSON.
+std::string argsJson(const ExperimentArgs& a);
+
+class Journal;
+
+// Runs `e`: its `run`, or, for a unit-based experiment, every unit not already in the
+// journal (null: none), `a.threads` units at a time, each recorded as it finishes, then
+// report(). Throws hl::Cancelled (finished units stay in the journal).
+ExperimentOutput runExperiment(const Experiment& e, const ExperimentArgs& a, Journal* journal, const JobContext& ctx);
+
+// One shard of a unit-based experiment: the units u with u mod shards == shard (0-based),
+// returned as a shard file's text (JSON: experiment, args, shard, shards, units' rows).
+std::string runExperimentShard(const Experiment& e, const ExperimentArgs& a, int shard, int shards, Journal* journal,
+                               const JobContext& ctx);
+// Joins shard files (text, with their file names for errors): they must be of one
+// experiment with the same args and together hold every unit exactly once. Returns the
+// experiment's report. Throws std::invalid_argument naming the file that disagrees or the
+// units missing. `lookup` finds the experiment by name (tests pass their own).
+ExperimentOutput mergeExperimentShards(
+    const std::vector<std::pair<std::string, std::string>>& files,
+    const std::function<const Experiment*(const std::string&)>& lookup = findExperiment);
 
 }  // namespace hl

@@ -35,6 +35,9 @@ class JobContext {
   void report(double fraction, std::string_view what) const {
     if (progress_) progress_(fraction, what);
   }
+  // The same cancellation without progress: for sub-jobs run side by side, whose own
+  // fractions would make the caller's progress jump back and forth.
+  JobContext cancelOnly() const { return JobContext(cancel_, nullptr); }
 
  private:
   const CancelFlag* cancel_ = nullptr;

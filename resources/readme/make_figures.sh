@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates the README figures: a rendered strip and panorama, a match drawing and the GUI screenshot.
+# Regenerates the README figures: a rendered strip and panorama, a match drawing, the GUI screenshot,
+# a vector field and a playback track.
 #   resources/readme/make_figures.sh [BUILD_DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -15,3 +16,9 @@ xvfb-run -a -s "-screen 0 1400x900x24" "$build/app/gui/hominglab" "$root/dataset
   --select home-rolled --screenshot "$here/gui.png"
 "$build/app/cli/hominglab-cli" match "$root/datasets/lab-stereo" --home home-rolled --current g_0_0 --no-cache \
   --draw "$here/matches-lab.png" >/dev/null
+"$build/app/cli/hominglab-cli" field "$root/datasets/room-panorama" --home g_0_0 --method alv --no-cache --quiet \
+  --out "$tmp/field.csv" --plot "$tmp/field.svg" >/dev/null
+cp "$tmp/field.png" "$here/field-room-alv-corner.png"
+"$build/app/cli/hominglab-cli" playback --world clutter --home 0,-1.5 --start 1.2,-0.3,180 --method rhsv \
+  --preset table-4.1 --no-cache --out "$tmp/run" >/dev/null
+cp "$tmp/run/track.svg" "$here/playback-clutter-rhsv.svg"

@@ -18,3 +18,13 @@ set_tests_properties(cli_extract_kill_resumes PROPERTIES TIMEOUT 300)
 
 # match, home and the feature-quality sweep on the bundled sample and rendered pairs.
 hominglab_add_test(cli_homing_test SOURCES homing_commands_test.cpp DEPS hl_cli nlohmann_json::nlohmann_json)
+
+# field, playback and merge on the bundled samples and small synthetic worlds.
+hominglab_add_test(cli_field_test SOURCES field_command_test.cpp DEPS hl_cli nlohmann_json::nlohmann_json)
+hominglab_add_test(cli_playback_test SOURCES playback_command_test.cpp DEPS hl_cli nlohmann_json::nlohmann_json)
+hominglab_add_test(cli_merge_test SOURCES merge_command_test.cpp DEPS hl_cli nlohmann_json::nlohmann_json)
+
+# kill -9 during an experiment: the rerun resumes from the journal and gives the same table.
+add_test(NAME cli_experiment_kill_resumes
+  COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_experiment_kill.sh $<TARGET_FILE:hominglab-cli>)
+set_tests_properties(cli_experiment_kill_resumes PROPERTIES TIMEOUT 300)

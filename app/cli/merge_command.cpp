@@ -1,0 +1,139 @@
+// hominglab-cli merge --out DIR FILES...: joins the shards of a run spread over machines
+// (--shard K/N). Experiment shards (NAME-shard-K-of-N.json) become the experiment's usual
+// files; field shards (the CSVs of `field --shard`) become one field.csv, field.json and,
+// with --plot, the quiver plots. Every shard must be present exactly once.
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "commands.h"
+#include "dataset/image_io.h"
+#include "dataset/load.h"
+#include "dataset/native_format.h"
+#include "eval/experiments.h"
+#include "eval/field_report.h"
+#include "parse.h"
+
+namespace hl::cli {
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+int mergeExperiments(const std::vector<std::string>& files, const std::string& out_dir, Io io) {
+  std::vector<std::pair<std::string, std::string>> texts;
+  for (const auto& f : files) texts.emplace_back(f, readFile(f));
+  const ExperimentOutput out = mergeExperimentShards(texts);
+  writeExperimentOutput(out_dir, out);
+  io.out << out.summary << "merged " << files.size() << " shards; wrote " << out.files.size() << " files to "
+         << out_dir << "\n";
+  return kExitOk;
+}
+
+std::string safeName(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return s;
+}
+
+int mergeFields(const std::vector<std::string>& files, const std::string& dataset, const LoadFlags& load, bool plot,
+                const ReturnRatioOptions& rr, const std::string& out_dir, Io io) {
+  if (dataset.empty()) throw CLI::ValidationError("--dataset", "merging field shards needs the dataset they were run on");
+  const Dataset ds = loadDataset(dataset, load.options());
+  std::vector<FieldRow> rows;
+  std::map<long long, std::string> pair_file;
+  for (const auto& f : files) {
+    std::set<long long> pairs_here;
+    for (FieldRow& r : parseFieldRowsCsv(readFile(f), f)) {
+      pairs_here.insert(r.pair);
+      rows.push_back(std::move(r));
+    }
+    for (long long p : pairs_here)
+      if (auto [it, fresh] = pair_file.emplace(p, f); !fresh)
+        throw std::invalid_argument(f + ": pair " + std::to_string(p) + " is also in " + it->second +
+                                    " (the same shard given twice?)");
+  }
+  if (rows.empty()) throw std::invalid_argument("merge: the field shards hold no rows");
+  std::stable_sort(rows.begin(), rows.end(), [](const FieldRow& a, const FieldRow& b) { return a.pair < b.pair; });
+  // Every home must have all of its current cells, for every method it has.
+  std::map<std::string, std::map<std::string, std::set<std::string>>> seen;  // home -> method -> currents
+  for (const FieldRow& r : rows) seen[r.home][r.method].insert(r.current);
+  for (const auto& [home, methods] : seen) {
+    if (!ds.find(home)) throw std::invalid_argument("merge: home '" + home + "' is not a snapshot of " + dataset);
+    const size_t expected = gridFieldCurrents(ds, home).size();
+    for (const auto& [method, currents] : methods)
+      if (currents.size() != expected)
+        throw std::invalid_argument("merge: home " + home + ", method " + method + ": " +
+                                    std::to_string(currents.size()) + " of " + std::to_string(expected) +
+                                    " cells; a shard is missing");
+  }
+  const auto sums = summarizeField(rows, ds, rr);
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  writeFileAtomic(dir / "field.csv", fieldRowsCsv(rows));
+  writeFileAtomic(dir / "field.json", fieldJson(sums, ds, "{\"merged_shards\": " + std::to_string(files.size()) + "}"));
+  int plots = 0;
+  if (plot)
+    for (const auto& s : sums) {
+      const std::string stem = "field-" + safeName(s.home) + "-" + safeName(s.method);
+      writeFileAtomic(dir / (stem + ".svg"), fieldQuiverSvg(rows, ds, s.home, s.method));
+      writePng(dir / (stem + ".png"), fieldQuiverImage(rows, ds, s.home, s.method));
+      plots += 2;
+    }
+  io.out << fieldTable(sums) << "merged " << files.size() << " shards (" << rows.size() << " rows); wrote "
+         << 2 + plots << " files to " << out_dir << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int runMerge(const std::vector<std::string>& args, Io io) {
+  CLI::App app{
+      "Join the shards of a run spread over machines with --shard K/N into the result one run would have given.\n"
+      "Experiment shards: the NAME-shard-K-of-N.json files of `experiment NAME --shard K/N`.\n"
+      "Field shards: the CSV files of `field --shard K/N` (needs --dataset for the grid and the return ratio)."};
+  app.name(args.empty() ? "merge" : args[0]);
+  std::vector<std::string> files;
+  std::string out_dir, dataset;
+  bool plot = false;
+  LoadFlags load;
+  ReturnRatioOptions rr;
+  app.add_option("FILES", files, "shard files, all of one run")->required();
+  app.add_option("--out,-o", out_dir, "output folder (created if needed)")->required();
+  app.add_option("--dataset", dataset, "field shards: the dataset folder they were computed on");
+  app.add_flag("--plot", plot, "field shards: also write quiver plots (SVG and PNG) per home and method");
+  app.add_option("--rr-step", rr.step, "field shards: return-ratio walk step, m (as given to field)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rr-radius", rr.radius, "field shards: return-ratio home radius, m")->check(CLI::PositiveNumber);
+  app.add_option("--rr-steps", rr.max_steps, "field shards: return-ratio step limit")->check(CLI::PositiveNumber);
+  addLoadOptions(app, load);
+  if (auto rc = parseArgs(app, args, io)) return *rc;
+  try {
+    const size_t json = static_cast<size_t>(
+        std::count_if(files.begin(), files.end(), [](const std::string& f) { return endsWith(f, ".json"); }));
+    const size_t csv = static_cast<size_t>(
+        std::count_if(files.begin(), files.end(), [](const std::string& f) { return endsWith(f, ".csv"); }));
+    if (json == files.size()) return mergeExperiments(files, out_dir, io);
+    if (std::string e = rr.check(); !e.empty()) throw std::invalid_argument("--rr-*: " + e);
+    if (csv == files.size()) return mergeFields(files, dataset, load, plot, rr, out_dir, io);
+    throw std::invalid_argument(
+        "merge: give either experiment shards (.json) or field shards (.csv), all of one run");
+  } catch (...) {
+    return reportException(app.get_name(), io);
+  }
+}
+
+}  // namespace hl::cli

@@ -1,0 +1,324 @@
+#include "eval/grid_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "dataset/errors.h"
+#include "eval/field_report.h"
+#include "eval/statistics.h"
+#include "geometry/angles.h"
+#include "homing/comparison.h"
+#include "homing/registry.h"
+#include "jobs/parallel.h"
+
+namespace hl {
+
+namespace {
+
+// Two positions closer than this are the same place (no direction to home is defined).
+constexpr double kSamePlace = 1e-9;
+
+// Round-trip text of a double (17 significant digits: fingerprints must see every bit).
+std::string exact(double v) {
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+void put(std::ostringstream& o, const std::string& key, double v) { o << key << '=' << exact(v) << ';'; }
+void put(std::ostringstream& o, const std::string& key, long long v) { o << key << '=' << v << ';'; }
+void put(std::ostringstream& o, const std::string& key, const std::string& v) { o << key << '=' << v << ';'; }
+
+void putRansac(std::ostringstream& o, const std::string& p, const RigidRansacOptions& r) {
+  put(o, p + "iterations", static_cast<long long>(r.iterations));
+  put(o, p + "threshold", r.threshold);
+  put(o, p + "threshold_per_m", r.threshold_per_m);
+  put(o, p + "min_separation", r.min_separation);
+  put(o, p + "seed", static_cast<long long>(r.seed));
+}
+
+void putHsv(std::ostringstream& o, const std::string& p, const HsvOptions& h) {
+  put(o, p + "g_a", h.g_a);
+  put(o, p + "g_d", h.g_d);
+  put(o, p + "tol", h.tol);
+  put(o, p + "dtol", h.dtol);
+  put(o, p + "stop_rule", toString(h.stop_rule));
+  put(o, p + "aggregate", toString(h.aggregate));
+  put(o, p + "outlier_rejection", toString(h.outlier_rejection));
+  put(o, p + "min_matches", static_cast<long long>(h.min_matches));
+  putRansac(o, p + "ransac.", h.ransac);
+}
+
+void putGoedemeRansac(std::ostringstream& o, const std::string& p, const GoedemeRansacOptions& g) {
+  put(o, p + "iterations", static_cast<long long>(g.iterations));
+  put(o, p + "inlier_tolerance", g.inlier_tolerance);
+  put(o, p + "min_elevation", g.min_elevation);
+  put(o, p + "min_parallax", g.min_parallax);
+  put(o, p + "seed", static_cast<long long>(g.seed));
+  put(o, p + "min_matches", static_cast<long long>(g.min_matches));
+  put(o, p + "min_inliers", static_cast<long long>(g.min_inliers));
+}
+
+// Every option the method `name` reads, as text. Only the chosen methods' options enter the
+// fingerprint, so that changing an unused method's option does not invalidate a journal.
+std::string methodOptionsText(const std::string& name, const HomingOptions& h) {
+  std::ostringstream o;
+  o << name << '{';
+  if (name == "hsv") {
+    putHsv(o, "", h.hsv);
+  } else if (name == "rhsv") {
+    putHsv(o, "", h.rhsv.hsv);
+    put(o, "tilt_model", toString(h.rhsv.tilt_model));
+    put(o, "near_filter", static_cast<long long>(h.rhsv.near_filter));
+    put(o, "near_start", h.rhsv.near_start);
+    put(o, "g_c", h.rhsv.g_c);
+    put(o, "sonar.d0", h.rhsv.sonar.d0);
+    put(o, "sonar.valley_floor", h.rhsv.sonar.valley_floor);
+    put(o, "sonar.min_valley_width", h.rhsv.sonar.min_valley_width);
+    put(o, "sonar.side_clearance", h.rhsv.sonar.side_clearance);
+  } else if (name == "argyros") {
+    put(o, "max_pairs", h.argyros.max_pairs);
+    put(o, "seed", static_cast<long long>(h.argyros.seed));
+    put(o, "min_matches", static_cast<long long>(h.argyros.min_matches));
+  } else if (name == "goedeme-ransac") {
+    putGoedemeRansac(o, "", h.goedeme_ransac);
+  } else if (name == "goedeme-ekf") {
+    const GoedemeEkfOptions& e = h.goedeme_ekf;
+    putGoedemeRansac(o, "ransac.", e.ransac);
+    put(o, "map.bearing_sigma", e.map.bearing_sigma);
+    put(o, "map.accel_sigma", e.map.accel_sigma);
+    put(o, "map.turn_sigma", e.map.turn_sigma);
+    put(o, "map.initial_speed", e.map.initial_speed);
+    put(o, "map.initial_speed_sigma", e.map.initial_speed_sigma);
+    put(o, "map.update_iterations", static_cast<long long>(e.map.update_iterations));
+    put(o, "goal.bearing_sigma", e.goal.bearing_sigma);
+    put(o, "goal.iterations", static_cast<long long>(e.goal.iterations));
+    put(o, "init_distance_sigma", e.init_distance_sigma);
+    put(o, "goal_distance_sigma", e.goal_distance_sigma);
+    put(o, "goal_angle_sigma", e.goal_angle_sigma);
+  } else if (name == "alv") {
+    put(o, "min_matches", static_cast<long long>(h.alv.min_matches));
+  } else if (name == "predsearch") {
+    put(o, "search_step", h.predsearch.search_step);
+    put(o, "delta", h.predsearch.delta);
+    put(o, "distance", h.predsearch.distance);
+    put(o, "cost", toString(h.predsearch.cost));
+    put(o, "min_matches", static_cast<long long>(h.predsearch.min_matches));
+  } else if (name.rfind("grad-", 0) == 0) {  // the weighting comes from the name
+    put(o, "kernel_k", h.gradient.kernel_k);
+    put(o, "min_matches", static_cast<long long>(h.gradient.min_matches));
+  } else if (name == "rigid") {
+    putRansac(o, "ransac.", h.rigid.ransac);
+    put(o, "noise.sigma_m", h.rigid.noise.sigma_m);
+    put(o, "noise.sigma_per_m2", h.rigid.noise.sigma_per_m2);
+    put(o, "noise.bearing_sigma", h.rigid.noise.bearing_sigma);
+    put(o, "gate", h.rigid.gate);
+    put(o, "level", static_cast<long long>(h.rigid.level));
+    put(o, "min_matches", static_cast<long long>(h.rigid.min_matches));
+    put(o, "min_inliers", static_cast<long long>(h.rigid.min_inliers));
+  }
+  o << '}';
+  return o.str();
+}
+
+struct Pair {
+  const Snapshot* home = nullptr;
+  const Snapshot* current = nullptr;
+};
+
+// The pair list of the header: homes in the given order, then their currents.
+std::vector<Pair> pairList(const Dataset& ds, const std::vector<std::string>& homes) {
+  std::set<std::string> seen;
+  std::vector<Pair> pairs;
+  for (const std::string& id : homes) {
+    const std::vector<std::string> currents = gridFieldCurrents(ds, id);
+    if (!seen.insert(id).second) throw std::invalid_argument("grid field: home '" + id + "' is given twice");
+    for (const std::string& c : currents) pairs.push_back({ds.find(id), ds.find(c)});
+  }
+  return pairs;
+}
+
+// The header line of fieldRowsCsv() (the journal stores the rows without it).
+const std::string& csvHeader() {
+  static const std::string header = fieldRowsCsv({});
+  return header;
+}
+
+// One pair: extract and match once, run every method, one row per method.
+std::vector<FieldRow> computePair(const Dataset& ds, const Pair& p, long long index, const GridFieldOptions& o,
+                                  FeatureCache* cache) {
+  const PairMatches m = matchSnapshots(ds, *p.home, *p.current, o.features, cache);
+  const Pose& cur = *p.current->ground_truth;
+  const HomingTruth truth = homingTruth(cur, *p.home->ground_truth);
+  const auto results = runMethods(homingInput(m, *p.home, *p.current, ds), o.methods, o.homing, truth);
+  std::vector<FieldRow> rows;
+  for (const MethodResult& r : results) {
+    FieldRow row;
+    row.pair = index;
+    row.home = p.home->id;
+    row.current = p.current->id;
+    row.cell = *p.current->cell;
+    row.position = Eigen::Vector2d(cur.x, cur.y);
+    row.method = r.method;
+    row.status = r.vector.status;
+    row.kept = m.result.kept();
+    row.used = r.vector.used;
+    row.truth = wrap(truth.direction + cur.heading);
+    if (r.vector.ok()) {
+      row.direction = wrap(r.vector.direction + cur.heading);
+      row.error = angularError(*row.direction, row.truth);
+    }
+    row.method_seconds = r.vector.seconds;
+    row.match_seconds = m.extract_seconds + m.match_seconds;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// Rows of pair `index` read back from text (the journal or a fresh computation), checked
+// against what that pair must hold.
+std::vector<FieldRow> readPairRows(const std::string& payload, const Pair& p, long long index,
+                                   const GridFieldOptions& o, const std::string& source) {
+  std::vector<FieldRow> rows = parseFieldRowsCsv(csvHeader() + payload, source);
+  bool ok = rows.size() == o.methods.size();
+  for (size_t k = 0; ok && k < rows.size(); ++k)
+    ok = rows[k].pair == index && rows[k].home == p.home->id && rows[k].current == p.current->id &&
+         rows[k].method == o.methods[k];
+  if (!ok)
+    throw std::runtime_error(source + ": the rows of pair " + std::to_string(index) + " (" + p.home->id + " -> " +
+                             p.current->id + ") do not match this run; delete the journal to start over");
+  return rows;
+}
+
+}  // namespace
+
+std::string GridFieldOptions::check() const {
+  if (methods.empty()) return "methods: empty (name at least one homing method)";
+  std::set<std::string> seen;
+  for (const std::string& m : methods) {
+    if (std::string e = checkMethodOptions(m, homing); !e.empty()) return "methods: " + e;
+    if (!seen.insert(m).second) return "methods: '" + m + "' is given twice";
+  }
+  if (std::string e = features.check(); !e.empty()) return "features: " + e;
+  if (threads < 0) return "threads: must be >= 0 (0 = all cores), got " + std::to_string(threads);
+  if (shards < 1) return "shards: must be >= 1, got " + std::to_string(shards);
+  if (shard < 0 || shard >= shards)
+    return "shard: must be in [0, " + std::to_string(shards - 1) + "], got " + std::to_string(shard);
+  return "";
+}
+
+std::vector<std::string> gridFieldSnapshots(const Dataset& ds) {
+  const std::filesystem::path& file = ds.table.empty() ? ds.root : ds.table;
+  if (!ds.grid)
+    throw DatasetError(file, 0, "layout", "dataset has no grid layout (a vector field needs a grid database)");
+  std::vector<std::string> ids;
+  for (const Snapshot& s : ds.snapshots)
+    if (s.cell && s.ground_truth) ids.push_back(s.id);
+  if (ids.size() < 2)
+    throw DatasetError(file, 0, "grid_i",
+                       "a vector field needs at least two snapshots with a grid cell and ground truth, found " +
+                           std::to_string(ids.size()));
+  return ids;
+}
+
+std::vector<std::string> gridFieldCurrents(const Dataset& ds, const std::string& home) {
+  const std::vector<std::string> cells = gridFieldSnapshots(ds);
+  const Snapshot* h = ds.find(home);
+  if (!h)
+    throw std::invalid_argument("grid field: home '" + home + "' is not a snapshot of dataset " + ds.root.string());
+  if (!h->ground_truth)
+    throw std::invalid_argument("grid field: home '" + home + "' has no ground truth in dataset " + ds.root.string());
+  std::vector<std::string> out;
+  for (const std::string& id : cells) {
+    const Pose& c = *ds.find(id)->ground_truth;
+    if (id == home || std::hypot(c.x - h->ground_truth->x, c.y - h->ground_truth->y) <= kSamePlace) continue;
+    out.push_back(id);
+  }
+  return out;
+}
+
+std::string gridFieldFingerprint(const Dataset& ds, const std::vector<std::string>& homes, const GridFieldOptions& o) {
+  // What identifies the dataset without its location: a copy elsewhere resumes and merges.
+  std::ostringstream f;
+  f << "grid-field 1\ndataset " << ds.name << '\n' << ds.description << '\n' << ds.format << ' ' << ds.format_version;
+  f << "\nviews";
+  for (const ViewSpec& v : ds.views) f << ' ' << v.name;
+  if (ds.grid)
+    f << "\ngrid " << exact(ds.grid->origin.x()) << ' ' << exact(ds.grid->origin.y()) << ' '
+      << exact(ds.grid->spacing.x()) << ' ' << exact(ds.grid->spacing.y()) << ' ' << ds.grid->nx << ' ' << ds.grid->ny;
+  f << "\nsnapshots " << ds.snapshots.size() << '\n';
+  for (const Snapshot& s : ds.snapshots) {
+    f << s.id;
+    if (s.cell) f << ' ' << s.cell->i << ',' << s.cell->j;
+    if (s.ground_truth)
+      f << ' ' << exact(s.ground_truth->x) << ',' << exact(s.ground_truth->y) << ',' << exact(s.ground_truth->heading);
+    for (const ViewFiles& v : s.views) f << ' ' << v.image << ' ' << v.depth;
+    f << '\n';
+  }
+  f << "homes";
+  for (const auto& h : homes) f << ' ' << h;
+  f << "\nmethods";
+  for (const auto& m : o.methods) f << ' ' << methodOptionsText(m, o.homing);
+  f << "\nview " << o.features.view << "\nextractor " << o.features.extractor.key() << "\nmatcher "
+    << o.features.match.key() << "\nshard " << o.shard << '/' << o.shards << '\n';
+  return f.str();
+}
+
+std::vector<FieldRow> computeGridField(const Dataset& ds, const std::vector<std::string>& homes,
+                                       const GridFieldOptions& o, FeatureCache* cache, Journal* journal,
+                                       const JobContext& ctx) {
+  if (std::string e = o.check(); !e.empty()) throw std::invalid_argument("GridFieldOptions: " + e);
+  if (homes.empty()) throw std::invalid_argument("grid field: no home snapshot given");
+  viewIndex(ds, o.features.view);  // an unknown view fails here, before any work
+  const std::vector<Pair> pairs = pairList(ds, homes);
+  std::vector<long long> mine;  // this shard's pairs
+  for (long long k = 0; k < static_cast<long long>(pairs.size()); ++k)
+    if (k % o.shards == o.shard) mine.push_back(k);
+
+  std::vector<std::vector<FieldRow>> rows(mine.size());
+  std::vector<size_t> todo;  // slots in `mine` still to compute
+  const std::string journal_name = journal ? journal->path().string() : std::string("journal");
+  const std::map<long long, std::string> done = journal ? journal->done() : std::map<long long, std::string>{};
+  for (size_t s = 0; s < mine.size(); ++s) {
+    const auto it = done.find(mine[s]);
+    if (it == done.end()) {
+      todo.push_back(s);
+      continue;
+    }
+    rows[s] = readPairRows(it->second, pairs[static_cast<size_t>(mine[s])], mine[s], o, journal_name);
+  }
+
+  std::mutex progress_mutex;
+  size_t finished = mine.size() - todo.size();
+  if (!mine.empty()) ctx.report(static_cast<double>(finished) / static_cast<double>(mine.size()), "pairs");
+  parallelFor(static_cast<int>(todo.size()), o.threads, [&](int t) {
+    if (ctx.cancelled()) return;
+    const size_t s = todo[static_cast<size_t>(t)];
+    const long long k = mine[s];
+    const Pair& p = pairs[static_cast<size_t>(k)];
+    // Every row goes through its CSV text, so that a fresh, a resumed and a merged run hold
+    // bit-identical values.
+    const std::string csv = fieldRowsCsv(computePair(ds, p, k, o, cache));
+    const std::string payload = csv.substr(csvHeader().size());
+    rows[s] = readPairRows(payload, p, k, o, "grid field");
+    if (journal) journal->record(k, payload);
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++finished;
+    ctx.report(static_cast<double>(finished) / static_cast<double>(mine.size()), "pairs");
+  });
+  ctx.throwIfCancelled();
+
+  std::vector<FieldRow> out;
+  for (auto& r : rows) std::move(r.begin(), r.end(), std::back_inserter(out));
+  return out;
+}
+
+}  // namespace hl

@@ -1,0 +1,294 @@
+#include "playback/playback.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "homing/goedeme_tracker.h"
+#include "homing/hsv.h"
+#include "homing/registry.h"
+#include "homing/rhsv.h"
+#include "nav/sonar_histogram.h"
+#include "playback/home_matcher.h"
+#include "playback/match_tracker.h"
+
+namespace hl {
+
+namespace {
+
+// How a method's vector becomes motion (playback.h top comment).
+enum class Controller { Hsv, Rhsv, Metric, BearingOnly, Structure };
+
+Controller controllerOf(const std::string& method) {
+  if (method == "hsv") return Controller::Hsv;
+  if (method == "rhsv") return Controller::Rhsv;
+  if (method == "rigid") return Controller::Metric;
+  if (method == "goedeme-ekf") return Controller::Structure;
+  return Controller::BearingOnly;
+}
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+bool positiveFinite(double v) { return std::isfinite(v) && v > 0; }
+
+double planarDistance(const Pose& a, const Pose& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// A vector as logged: everything but the per-match flags.
+HomingVector withoutFlags(HomingVector v) {
+  v.flags.clear();
+  v.flags.shrink_to_fit();
+  return v;
+}
+
+// What one motion phase did, for the step record and the run's stop rules.
+struct Motion {
+  double rotate = 0.0, drive = 0.0;
+  std::optional<double> travel;
+  bool collided = false, left_area = false, blocked = false;
+};
+
+void record(Motion& m, const MoveResult& r) {
+  m.collided = m.collided || r.collided;
+  m.left_area = m.left_area || r.left_area;
+}
+
+// Algorithm 2 lines 9-12: turn to the sonar histogram's heading closest to the goal g_a a
+// (plus pi when d < 0), drive one short step, re-read the sonar, choose again, until
+// g_d |d| (at most max_step) has been covered. The goal keeps its direction in the odometry
+// frame while the robot turns, so each re-choice aims at the same place.
+Motion rhsvDrive(const HomingVector& v, const HomingInput& in, const RhsvOptions& ro, const PlaybackOptions& o,
+                 const Environment& env, Robot& robot, Rng& rng) {
+  Motion m;
+  if (!v.heading_change || !v.distance) return m;  // an ok RHSV vector has both
+  const double a = *v.heading_change;
+  const double goal_robot = wrap(ro.hsv.g_a * a + (std::cos(v.direction - a) < 0 ? kPi : 0.0));
+  const double goal_odometry = wrap(robot.odometry().heading + goal_robot);
+  const double total = std::min(ro.hsv.g_d * std::abs(*v.distance), o.max_step);
+  std::optional<SonarRanges> sonar = in.sonar;
+  double covered = 0.0;
+  bool first = true;
+  while (covered < total - 1e-9) {
+    std::optional<double> heading;
+    if (first) {
+      heading = rhsvTravelHeading(v, in, ro);
+    } else {
+      const double goal_now = wrap(goal_odometry - robot.odometry().heading);
+      heading = sonar ? SonarHistogram(in.sonar_config, *sonar, ro.sonar).chooseHeading(goal_now) : goal_now;
+    }
+    if (!heading) {
+      m.blocked = true;
+      break;
+    }
+    if (first) m.travel = *heading;
+    first = false;
+    const double len = std::min(o.sonar_step, total - covered);
+    const MoveResult r = robot.move(*heading, len);
+    m.rotate += *heading;
+    covered += len;
+    record(m, r);
+    if (r.collided || r.left_area) break;
+    sonar = env.sonar(robot.truth(), rng);
+  }
+  m.drive = covered;
+  return m;
+}
+
+Motion turnAndDrive(Robot& robot, double rotate, double drive) {
+  Motion m;
+  m.rotate = rotate;
+  m.drive = drive;
+  m.travel = drive >= 0 ? wrap(rotate) : wrap(rotate + kPi);
+  record(m, robot.move(rotate, drive));
+  return m;
+}
+
+}  // namespace
+
+std::string PlaybackOptions::check() const {
+  std::ostringstream e;
+  if (const std::string s = checkMethodOptions(method, homing); !s.empty())
+    e << "method " << method << ": " << s << "; ";
+  if (const std::string s = features.check(); !s.empty()) e << "features: " << s << "; ";
+  if (const std::string s = motion.check(); !s.empty()) e << s << "; ";
+  if (max_steps < 1) e << "max_steps must be >= 1; ";
+  if (max_failures < 1) e << "max_failures must be >= 1; ";
+  if (!positiveFinite(step_length)) e << "step_length must be positive; ";
+  if (!positiveFinite(min_step)) e << "min_step must be positive; ";
+  if (!positiveFinite(max_step)) e << "max_step must be positive; ";
+  if (!positiveFinite(sonar_step)) e << "sonar_step must be positive; ";
+  if (!(relative_stop >= 0) || !std::isfinite(relative_stop)) e << "relative_stop must be >= 0; ";
+  std::string s = e.str();
+  if (!s.empty()) s.resize(s.size() - 2);
+  return s;
+}
+
+PlaybackRun runPlayback(const Environment& env, const Observation& home, const Pose& home_pose, const Pose& start,
+                        const PlaybackOptions& options, FeatureCache* cache, const JobContext& ctx) {
+  if (const std::string e = options.check(); !e.empty()) throw std::invalid_argument("PlaybackOptions: " + e);
+  const Controller ctl = controllerOf(options.method);
+  const bool tracked = ctl == Controller::Structure || options.track;
+  std::unique_ptr<HomingMethod> method;
+  std::optional<GoedemeTracker> ekf;
+  if (ctl == Controller::Structure)
+    ekf.emplace(options.homing.goedeme_ekf);
+  else
+    method = makeMethod(options.method, options.homing);
+  const HsvOptions& hsv = ctl == Controller::Rhsv ? options.homing.rhsv.hsv : options.homing.hsv;
+
+  PlaybackRun run;
+  run.method = options.method;
+  run.environment = env.describe();
+  run.home = home_pose;
+  run.start = start;
+  Rng rng(options.seed);
+  Robot robot(env, start, options.motion, rng);
+  const HomeMatcher matcher(home.view, options.features, cache);
+  MatchTracker tracker(home.view.spec);
+
+  std::optional<double> previous_distance, previous_world_direction;
+  double step_length = options.step_length, previous_rotate = 0.0;
+  int failures = 0;
+  for (int k = 0; k < options.max_steps && run.stop_reason.empty(); ++k) {
+    ctx.throwIfCancelled();
+    ctx.report(static_cast<double>(k) / options.max_steps,
+               "step " + std::to_string(k + 1) + " of " + std::to_string(options.max_steps));
+    const auto t_step = Clock::now();
+    const Observation obs = env.observe(robot.truth(), rng);
+    if (env.fixedHeading()) robot.setHeading(obs.view_pose.heading);
+    PlaybackStep s;
+    s.step = k;
+    s.pose = robot.truth();
+    s.odometry = robot.odometry();
+    s.source = obs.source;
+    s.sonar = obs.sonar;
+    s.error = planarDistance(s.pose, home_pose);
+
+    HomingInput in;
+    in.home_tilt = home.imu;
+    in.current_tilt = obs.imu;
+    in.home_compass = home.compass;
+    in.current_compass = obs.compass;
+    in.sonar = obs.sonar;
+    in.sonar_config = env.sonarConfig();
+    in.previous_distance = previous_distance;
+    in.step = k;
+    // Wide-baseline matching every step, or once per tracked run (again while a tracked
+    // method has not started: nothing else can start it).
+    const bool started = tracked && tracker.started() && (!ekf || ekf->started());
+    TrackedFrame frame;
+    if (!started) {
+      const HomeMatcher::Result m = matcher.match(obs.view);
+      in.matches = m.correspondences;
+      s.extract_seconds = m.extract_seconds + (k == 0 ? matcher.homeExtractSeconds() : 0.0);
+      s.match_seconds = m.match_seconds;
+      if (k == 0) run.initial_seconds = s.extract_seconds + s.match_seconds;
+      if (tracked) {
+        const auto t = Clock::now();
+        tracker.start(obs.view, in.matches);
+        s.track_seconds = secondsSince(t);
+      }
+    } else {
+      const auto t = Clock::now();
+      MatchTracker::Frame f = tracker.step(obs.view, previous_rotate);
+      s.track_seconds = secondsSince(t);
+      in.matches = std::move(f.correspondences);
+      frame.dt = 1.0;                     // one unit per step (the EKF's speed is per step)
+      frame.turn_rate = previous_rotate;  // rad per step: the turn commanded since the last view
+      frame.bearings = std::move(f.bearings);
+    }
+
+    HomingVector v;
+    if (ekf) {
+      const auto t = Clock::now();
+      if (!started) {
+        v = ekf->start(in);
+      } else {
+        ekf->step(frame);
+        v = ekf->current();
+      }
+      v.seconds = secondsSince(t);
+      v.used = countUsed(v.flags);
+    } else {
+      v = method->compute(in);
+    }
+    s.vector = withoutFlags(v);
+    s.matches = static_cast<int>(in.matches.size());
+    s.method_seconds = v.seconds;
+
+    auto finish = [&](const std::string& reason) {
+      s.seconds = secondsSince(t_step) + (k == 0 ? matcher.homeExtractSeconds() : 0.0);
+      run.steps.push_back(s);
+      if (!reason.empty()) run.stop_reason = reason;
+    };
+    if (!obs.source.empty() && obs.source == home.source) {  // a grid run showing the home snapshot itself
+      finish("converged");
+      break;
+    }
+    if (!v.ok()) {  // the robot stays where it is; a run gives up after max_failures in a row
+      finish(++failures >= options.max_failures ? "failed" : "");
+      previous_rotate = 0.0;
+      continue;
+    }
+    failures = 0;
+    if (v.distance) previous_distance = v.distance;
+
+    bool converged = false;
+    if (ctl == Controller::Hsv || ctl == Controller::Rhsv) converged = shouldStop(v, hsv);
+    if (ctl == Controller::Metric) converged = v.distance && *v.distance < options.homing.hsv.dtol;
+    if (ctl == Controller::Structure) converged = v.relative_distance && *v.relative_distance < options.relative_stop;
+    if (ctl == Controller::BearingOnly || ctl == Controller::Structure) {
+      // The robot knows its heading only from odometry; a turn of more than 90 degrees of
+      // the direction in that frame means it has passed home.
+      const double world = wrap(robot.odometry().heading + v.direction);
+      if (previous_world_direction && std::abs(wrap(world - *previous_world_direction)) > kPi / 2) step_length *= 0.5;
+      previous_world_direction = world;
+      converged = converged || step_length < options.min_step;
+    }
+    if (converged) {
+      finish("converged");
+      break;
+    }
+
+    Motion m;
+    switch (ctl) {
+      case Controller::Hsv: {
+        const HsvMotion hm = hsvMotion(v, hsv);
+        m = turnAndDrive(robot, hm.rotate, std::clamp(hm.forward, -options.max_step, options.max_step));
+        break;
+      }
+      case Controller::Rhsv: m = rhsvDrive(v, in, options.homing.rhsv, options, env, robot, rng); break;
+      case Controller::Metric:
+        m = turnAndDrive(robot, v.direction, std::min(v.distance.value_or(step_length), options.max_step));
+        break;
+      case Controller::BearingOnly:
+      case Controller::Structure: m = turnAndDrive(robot, v.direction, std::min(step_length, options.max_step)); break;
+    }
+    s.rotate = m.rotate;
+    s.drive = m.drive;
+    s.travel = m.travel;
+    s.collided = m.collided;
+    previous_rotate = m.rotate;
+    if (m.collided) ++run.collisions;
+    if (m.collided && options.stop_on_collision)
+      finish("collision");
+    else if (m.left_area)
+      finish("left-area");
+    else if (m.blocked)
+      finish("blocked");
+    else
+      finish("");
+  }
+  if (run.stop_reason.empty()) run.stop_reason = "max-steps";
+  run.path = robot.path();
+  run.final_pose = robot.truth();
+  run.final_error = planarDistance(run.final_pose, home_pose);
+  run.path_length = pathLength(run.path);
+  ctx.report(1.0, "done");
+  return run;
+}
+
+}  // namespace hl

@@ -1,0 +1,6 @@
+# Environments (rendering, sensors, collisions, nearest grid image) and the closed-loop runner.
+hominglab_add_test(playback_test
+  SOURCES environment_test.cpp match_tracker_test.cpp playback_test.cpp
+  DEPS hl_playback hl_eval hl_sim hl_dataset
+  LABELS playback
+  TIMEOUT 900)
