@@ -67,6 +67,11 @@ run_app() {
   "$BUILD_DIR/app/cli/hominglab-cli" info "$data" --table
   echo; echo "dev.sh: every homing method from cell g_0_0 to the home, against ground truth" >&2
   "$BUILD_DIR/app/cli/hominglab-cli" home "$data" --home home --current g_0_0 --method all --preset table-4.1
+  echo; echo "dev.sh: the vector field of every method over the grid (AAE, return ratio)" >&2
+  local out; out=$(mktemp -d)
+  "$BUILD_DIR/app/cli/hominglab-cli" field "$data" --home home --method all --preset table-4.1 --quiet \
+    --out "$out/field.csv"
+  rm -rf "$out"
 }
 
 case "${1:-}" in
