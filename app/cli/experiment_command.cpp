@@ -106,12 +106,13 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
     }
     const std::string stem = shards > 1 ? name + "-shard-" + std::to_string(shard + 1) + "-of-" + std::to_string(shards)
                                         : name;
+    const int units = e->units(a);  // checks the options before anything is written
     const std::filesystem::path journal_path = std::filesystem::path(out_dir) / ("." + stem + ".journal");
     if (restart) std::filesystem::remove(journal_path);
     Journal journal(journal_path, e->name + " " + argsJson(a));
     if (journal.resumed() > 0 && !quiet)
-      io.err << name << ": resuming, " << journal.resumed() << " trials already done (" << journal_path.string()
-             << ")\n";
+      io.err << name << ": resuming, " << journal.resumed() << " of " << units << " units already done ("
+             << journal_path.string() << ")\n";
     if (shards > 1) {
       const std::string text = runExperimentShard(*e, a, shard, shards, &journal, ctx);
       if (!quiet) io.err << "\n";

@@ -225,8 +225,8 @@ int runField(const std::vector<std::string>& args, Io io) {
       const bool single = sums.size() == 1;
       for (const FieldSummary& s : sums) {
         const fs::path svg = plotPath(plot_path, single, s.home, s.method);
-        writeFileAtomic(svg, fieldQuiverSvg(rows, ds, s.home, s.method));
-        writePng(withExtension(svg, ".png"), fieldQuiverImage(rows, ds, s.home, s.method));
+        writeFileAtomic(svg, fieldQuiverSvg(rows, ds, s.home, s.method, rr));
+        writePng(withExtension(svg, ".png"), fieldQuiverImage(rows, ds, s.home, s.method, 40, rr));
         plots += 2;
       }
     }

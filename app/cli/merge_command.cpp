@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
 #include "dataset/image_io.h"
 #include "dataset/load.h"
@@ -49,9 +51,53 @@ std::string safeName(std::string s) {
   return s;
 }
 
+// Each field shard's JSON (beside its CSV) must carry one run's fingerprint, and the shards
+// K/N must be 1..N, each once. Returns the run's return-ratio options (for `rr` not given).
+ReturnRatioOptions checkFieldShards(const std::vector<std::string>& files) {
+  std::string fingerprint, first;
+  int count = 0;
+  std::set<int> seen;
+  nlohmann::json rr;
+  for (const auto& f : files) {
+    const std::string json_file = std::filesystem::path(f).replace_extension(".json").string();
+    nlohmann::json options;
+    try {
+      options = nlohmann::json::parse(readFile(json_file)).at("options");
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(json_file + ": not the JSON of a field shard (" + e.what() + ")");
+    }
+    const std::string fp = options.value("fingerprint", "");
+    const std::string shard = options.value("shard", "1/1");
+    const auto [k, n] = parseShard(shard, json_file + ": shard");
+    if (first.empty()) {
+      first = json_file;
+      fingerprint = fp;
+      count = n;
+      rr = options.value("return_ratio", nlohmann::json::object());
+    } else if (fp != fingerprint) {
+      throw std::invalid_argument(json_file + ": a run with other options or homes than " + first);
+    } else if (n != count) {
+      throw std::invalid_argument(json_file + ": shard " + shard + ", but " + first + " has N = " + std::to_string(count));
+    }
+    if (!seen.insert(k).second) throw std::invalid_argument(json_file + ": shard " + shard + " given twice");
+  }
+  if (static_cast<int>(seen.size()) != count)
+    throw std::invalid_argument("merge: " + std::to_string(seen.size()) + " of " + std::to_string(count) +
+                                " field shards given; a shard is missing");
+  ReturnRatioOptions o;
+  if (rr.contains("step_m")) o.step = rr["step_m"].get<double>();
+  if (rr.contains("radius_m")) o.radius = rr["radius_m"].get<double>();
+  if (rr.contains("max_steps")) o.max_steps = rr["max_steps"].get<int>();
+  return o;
+}
+
 int mergeFields(const std::vector<std::string>& files, const std::string& dataset, const LoadFlags& load, bool plot,
-                const ReturnRatioOptions& rr, const std::string& out_dir, Io io) {
+                ReturnRatioOptions rr, const std::string& out_dir, Io io) {
   if (dataset.empty()) throw CLI::ValidationError("--dataset", "merging field shards needs the dataset they were run on");
+  const ReturnRatioOptions recorded = checkFieldShards(files);
+  if (!rr.step) rr.step = recorded.step;
+  if (!rr.radius) rr.radius = recorded.radius;
+  if (!rr.max_steps) rr.max_steps = recorded.max_steps;
   const Dataset ds = loadDataset(dataset, load.options());
   std::vector<FieldRow> rows;
   std::map<long long, std::string> pair_file;
@@ -89,8 +135,8 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
   if (plot)
     for (const auto& s : sums) {
       const std::string stem = "field-" + safeName(s.home) + "-" + safeName(s.method);
-      writeFileAtomic(dir / (stem + ".svg"), fieldQuiverSvg(rows, ds, s.home, s.method));
-      writePng(dir / (stem + ".png"), fieldQuiverImage(rows, ds, s.home, s.method));
+      writeFileAtomic(dir / (stem + ".svg"), fieldQuiverSvg(rows, ds, s.home, s.method, rr));
+      writePng(dir / (stem + ".png"), fieldQuiverImage(rows, ds, s.home, s.method, 40, rr));
       plots += 2;
     }
   io.out << fieldTable(sums) << "merged " << files.size() << " shards (" << rows.size() << " rows); wrote "
@@ -115,7 +161,7 @@ int runMerge(const std::vector<std::string>& args, Io io) {
   app.add_option("--out,-o", out_dir, "output folder (created if needed)")->required();
   app.add_option("--dataset", dataset, "field shards: the dataset folder they were computed on");
   app.add_flag("--plot", plot, "field shards: also write quiver plots (SVG and PNG) per home and method");
-  app.add_option("--rr-step", rr.step, "field shards: return-ratio walk step, m (as given to field)")
+  app.add_option("--rr-step", rr.step, "field shards: return-ratio walk step, m (default: the shards' own)")
       ->check(CLI::PositiveNumber);
   app.add_option("--rr-radius", rr.radius, "field shards: return-ratio home radius, m")->check(CLI::PositiveNumber);
   app.add_option("--rr-steps", rr.max_steps, "field shards: return-ratio step limit")->check(CLI::PositiveNumber);

@@ -6,6 +6,7 @@ hominglab_add_library(hl_eval
     bon_fields.cpp
     bon_fields_experiment.cpp
     bon_fields_report.cpp
+    bon_fields_units.cpp
     bon_simulation.cpp
     bon_sweeps.cpp
     closed_loop_report.cpp

@@ -78,11 +78,12 @@ struct MethodSim {
 struct TaskSlot {
   std::vector<std::vector<MethodSim>> sims;  // [sim in pair][method]
   std::vector<std::optional<double>> pair;   // [method], rad
+  double seconds = 0.0;                      // the task's compute time (0 without timings)
 };
 
 struct Task {
-  size_t setting = 0;
-  int first = 0;  // simulation index of the pair's first layout
+  size_t setting = 0;  // index into the selected settings
+  int first = 0;       // simulation index of the pair's first layout
   double cost = 0.0;
 };
 
@@ -95,6 +96,7 @@ std::uint64_t simulationSeed(std::uint64_t base, const BonSetting& s, int index)
 TaskSlot simulatePair(const Task& task, const BonSetting& setting,
                       const std::vector<std::unique_ptr<HomingMethod>>& methods, const BonFieldsOptions& o,
                       const VectorField& ideal, const JobContext& ctx) {
+  const auto t0 = std::chrono::steady_clock::now();
   const size_t nm = methods.size();
   TaskSlot slot;
   std::vector<std::vector<std::optional<VectorField>>> fields;  // [sim in pair][method]
@@ -135,17 +137,15 @@ TaskSlot simulatePair(const Task& task, const BonSetting& setting,
   if (fields.size() == 2)
     for (size_t m = 0; m < nm; ++m)
       if (fields[0][m] && fields[1][m]) slot.pair[m] = fieldDifference(*fields[0][m], *fields[1][m]);
+  if (o.timings) slot.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return slot;
 }
 
-}  // namespace
-
-BonFieldsResult runBonFields(const BonFieldsOptions& o, const JobContext& ctx) {
-  if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument("bon-fields: " + e);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<BonSetting> settings;
-  for (const auto& name : o.sweeps)
-    for (auto& s : bonSweep(name, o.sim)) settings.push_back(std::move(s));
+// The one implementation behind runBonFields and runBonFieldsSetting: every simulation pair
+// of the given settings on o.threads threads, then per setting (in order) one row per method,
+// summed in simulation order. A setting's rows depend only on (o, setting), not on which
+// other settings run beside it.
+BonFieldsResult runSettings(const BonFieldsOptions& o, const std::vector<BonSetting>& settings, const JobContext& ctx) {
   std::vector<std::unique_ptr<HomingMethod>> methods;
   for (const auto& name : o.methods) methods.push_back(makeBonMethod(name, o.homing));
   const size_t nm = methods.size();
@@ -185,6 +185,7 @@ BonFieldsResult runBonFields(const BonFieldsOptions& o, const JobContext& ctx) {
 
   BonFieldsResult result;
   result.options = o;
+  for (const auto& slot : slots) result.seconds += slot.seconds;
   for (size_t s = 0; s < settings.size(); ++s)
     for (size_t m = 0; m < nm; ++m) {
       BonRow row;
@@ -216,12 +217,37 @@ BonFieldsResult runBonFields(const BonFieldsOptions& o, const JobContext& ctx) {
       row.failed_share = row.vectors > 0 ? static_cast<double>(failed) / static_cast<double>(row.vectors) : 0.0;
       result.rows.push_back(std::move(row));
     }
-  if (o.timings) result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 
-BonExample bonExample(const BonFieldsOptions& o) {
+void requireValid(const BonFieldsOptions& o) {
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument("bon-fields: " + e);
+}
+
+}  // namespace
+
+std::vector<BonSetting> bonFieldsSettings(const BonFieldsOptions& o) {
+  requireValid(o);
+  std::vector<BonSetting> settings;
+  for (const auto& name : o.sweeps)
+    for (auto& s : bonSweep(name, o.sim)) settings.push_back(std::move(s));
+  return settings;
+}
+
+BonFieldsResult runBonFields(const BonFieldsOptions& o, const JobContext& ctx) {
+  return runSettings(o, bonFieldsSettings(o), ctx);
+}
+
+BonFieldsResult runBonFieldsSetting(const BonFieldsOptions& o, size_t index, const JobContext& ctx) {
+  const std::vector<BonSetting> settings = bonFieldsSettings(o);
+  if (index >= settings.size())
+    throw std::invalid_argument("bon-fields: setting " + std::to_string(index) + " is out of range (there are " +
+                                std::to_string(settings.size()) + ")");
+  return runSettings(o, {settings[index]}, ctx);
+}
+
+BonExample bonExample(const BonFieldsOptions& o) {
+  requireValid(o);
   BonExample ex;
   const bool nw = std::find(o.methods.begin(), o.methods.end(), "grad-nw") != o.methods.end();
   ex.method = nw ? "grad-nw" : o.methods.front();

@@ -11,7 +11,11 @@
 //
 // Deterministic: simulation k of a setting uses the seed mix(mix(seed, bonSettingKey), k)
 // whatever the thread count; the simulations run in parallel, each writing its own slot, and
-// are summed in index order.
+// are summed in index order. A setting alone (runBonFieldsSetting, the experiment's unit)
+// gives the same rows, bit for bit, as within the whole run:
+//
+//   const auto settings = hl::bonFieldsSettings(o);                // 29 by default
+//   hl::BonFieldsResult one = hl::runBonFieldsSetting(o, 3, ctx);  // rows of settings[3]
 
 #include <cstdint>
 #include <memory>
@@ -69,12 +73,24 @@ struct BonRow {
 struct BonFieldsResult {
   BonFieldsOptions options;
   std::vector<BonRow> rows;  // sweep by sweep, value by value, method by method
-  double seconds = 0.0;      // wall time of the run (0 without timings)
+  // Compute time summed over the settings (each setting's simulations, whatever thread ran
+  // them): on T threads about T x the wall time; 0 without timings. A sum, so that a run
+  // split into units, resumed or sharded has the same meaning.
+  double seconds = 0.0;
 };
 
 // Throws std::invalid_argument for invalid options and hl::Cancelled when ctx is cancelled.
 // Reports progress (from one thread at a time) through ctx.
 BonFieldsResult runBonFields(const BonFieldsOptions& o, const JobContext& ctx = {});
+
+// The settings of o.sweeps, sweep by sweep and value by value: the order of the rows, and the
+// bon-fields experiment's units. Throws std::invalid_argument for invalid options.
+std::vector<BonSetting> bonFieldsSettings(const BonFieldsOptions& o);
+
+// Setting `index` of bonFieldsSettings(o) alone, on o.threads threads: its rows (one per
+// method, as in runBonFields) and its compute time. Throws std::invalid_argument for invalid
+// options or an index out of range, hl::Cancelled when cancelled.
+BonFieldsResult runBonFieldsSetting(const BonFieldsOptions& o, size_t index, const JobContext& ctx = {});
 
 // Seed 002 Fig. 2: one layout of 20 landmarks with 30 % wrong correspondences and the field
 // of Gradient-NW (or of the first method when grad-nw is not among o.methods).

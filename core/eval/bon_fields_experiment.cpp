@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "eval/bon_fields_report.h"
+#include "eval/bon_fields_units.h"
 #include "eval/number_format.h"
 
 namespace hl {
@@ -50,10 +51,16 @@ Experiment bonFieldsExperiment() {
        "m: a walk along the field that ends this close to home has returned", false},
       {"no-timings", "false", "write every time as 0 (byte-identical output from run to run)", true},
   };
-  e.run = [](const ExperimentArgs& a, const JobContext& ctx) {
+  // One unit per setting (sweep, value), each on one thread (units run side by side).
+  e.units = [](const ExperimentArgs& a) { return static_cast<int>(bonFieldsSettings(bonFieldsOptions(a)).size()); };
+  e.run_unit = [](const ExperimentArgs& a, int unit, const JobContext& ctx) {
+    BonFieldsOptions o = bonFieldsOptions(a);
+    o.threads = 1;
+    return bonUnitText(runBonFieldsSetting(o, static_cast<size_t>(unit), ctx));
+  };
+  e.report = [](const ExperimentArgs& a, const std::vector<std::string>& units) {
     const BonFieldsOptions o = bonFieldsOptions(a);
-    const BonFieldsResult r = runBonFields(o, ctx);
-    ctx.throwIfCancelled();
+    const BonFieldsResult r = parseBonUnits(o, units);
     ExperimentOutput out;
     out.files.push_back({"bon-fields.csv", bonFieldsCsv(r)});
     out.files.push_back({"bon-fields.json", bonFieldsJson(r)});

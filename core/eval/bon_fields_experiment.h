@@ -1,11 +1,12 @@
 #pragma once
-// The bon-fields entry of the experiment registry (experiments.h): its options, and a run
-// that turns them into BonFieldsOptions, runs the sweeps and returns bon-fields.csv,
-// bon-fields.json and the SVG figures.
+// The bon-fields entry of the experiment registry (experiments.h): its options, and its units
+// (one per setting of the chosen sweeps, bon_fields_units.h), so that a run resumes after a
+// kill and splits into shards; the report returns bon-fields.csv, bon-fields.json and the
+// SVG figures, the same bytes however the units were run.
 //
 //   const hl::Experiment e = hl::bonFieldsExperiment();
 //   hl::ExperimentArgs a = hl::defaultArgs(e);  a.values["trials"] = "4";
-//   hl::ExperimentOutput out = e.run(a, {});
+//   hl::ExperimentOutput out = hl::runExperiment(e, a, /*journal=*/nullptr, {});
 
 #include "eval/bon_fields.h"
 #include "eval/experiments.h"

@@ -174,7 +174,9 @@ std::string bonFieldsJson(const BonFieldsResult& r) {
                     {"distance_m", o.homing.predsearch.distance}}},
                   {"gradient", {{"kernel_k_deg", rad2deg(o.homing.gradient.kernel_k)}}},
                   {"timings", o.timings}};
-  j["run"] = {{"threads", o.threads}, {"seconds", r.seconds}};
+  // No thread count: the results do not depend on it, and units of one run may have run on
+  // several machines. seconds: compute time summed over the settings (BonFieldsResult).
+  j["run"] = {{"seconds", r.seconds}};
   Json rows = Json::array();
   for (const auto& row : r.rows)
     rows.push_back({{"method", row.method},
@@ -274,7 +276,7 @@ std::string bonFieldsSummary(const BonFieldsResult& r) {
     out << "time per vector (us):";
     for (const auto& m : r.options.methods) out << " " << m << " " << formatFixed(us.at(m), 2);
     if (const auto ratio = searchOverGradient(us)) out << "; predsearch / gradient = " << formatFixed(*ratio, 0) << "x";
-    out << "\nwall time " << formatFixed(r.seconds, 1) << " s\n";
+    out << "\ncompute time " << formatFixed(r.seconds, 1) << " s (summed over the settings)\n";
   }
   return out.str();
 }

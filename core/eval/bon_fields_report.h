@@ -1,6 +1,6 @@
 #pragma once
 // The files of the bon-fields experiment: the CSV table (one row per method and setting), the
-// JSON summary (options, program version, seed, results, rankings, speed), the figures (seed
+// JSON summary (options, program version, seed, compute time, results, rankings, speed), the figures (seed
 // 002 Figs. 2-5 as SVG) and a terminal summary. All text is deterministic for a given result.
 //
 //   hl::BonFieldsResult r = hl::runBonFields(o, ctx);

@@ -47,7 +47,7 @@ std::map<int, std::string> runUnits(const Experiment& e, const ExperimentArgs& a
     if (journal) journal->record(u, fresh[static_cast<size_t>(k)]);
     const size_t f = ++finished;
     ctx.report(static_cast<double>(f) / static_cast<double>(selected),
-               std::to_string(f) + " of " + std::to_string(selected) + " trials");
+               std::to_string(f) + " of " + std::to_string(selected) + " units");
   });
   for (size_t k = 0; k < todo.size(); ++k) rows[todo[k]] = std::move(fresh[k]);
   return rows;
@@ -96,7 +96,7 @@ ExperimentOutput mergeExperimentShards(const std::vector<std::pair<std::string, 
   if (files.empty()) throw std::invalid_argument("merge: no shard files given");
   const Experiment* e = nullptr;
   ExperimentArgs args;
-  std::string args_text, first_file;
+  std::string args_text, first_file, program;
   int shards = 0;
   std::set<int> shard_seen;
   std::map<int, std::string> rows;
@@ -119,25 +119,38 @@ ExperimentOutput mergeExperimentShards(const std::vector<std::pair<std::string, 
         requireUnits(*e);
         args_text = this_args;
         first_file = file;
+        program = j.value("program", "");
         shards = n;
         for (const auto& [key, value] : j.at("args").items()) args.values[key] = value.get<std::string>();
       } else if (name != e->name) {
         throw std::invalid_argument("experiment '" + name + "' differs from " + first_file + " ('" + e->name + "')");
       } else if (this_args != args_text) {
         throw std::invalid_argument("options differ from " + first_file + "'s");
+      } else if (j.value("program", "") != program) {
+        throw std::invalid_argument("written by " + j.value("program", std::string("?")) + ", " + first_file + " by " +
+                                    program + ": rerun all shards with one version");
       } else if (n != shards) {
         throw std::invalid_argument("shards: " + std::to_string(n) + ", " + first_file + " says " + std::to_string(shards));
       }
       if (k < 1 || k > n) throw std::invalid_argument("shard " + std::to_string(k) + " is not in 1.." + std::to_string(n));
       if (!shard_seen.insert(k).second) throw std::invalid_argument("shard " + std::to_string(k) + " given twice");
+      const int n_units = e->units(args);
       for (const auto& [key, value] : j.at("units").items()) {
-        const int u = std::stoi(key);
+        size_t used = 0;
+        int u = -1;
+        try {
+          u = std::stoi(key, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != key.size() || u < 0 || u >= n_units)
+          throw std::invalid_argument("unit '" + key + "' is not in 0.." + std::to_string(n_units - 1));
         if (u % n != k - 1) throw std::invalid_argument("unit " + key + " does not belong to shard " + std::to_string(k));
         rows[u] = value.get<std::string>();
       }
     } catch (const nlohmann::json::exception& ex) {
       throw std::invalid_argument(file + ": malformed shard file (" + ex.what() + ")");
-    } catch (const std::invalid_argument& ex) {
+    } catch (const std::exception& ex) {
       throw std::invalid_argument(file + ": " + ex.what());
     }
   }

@@ -25,8 +25,8 @@ void label(cv::Mat& img, const std::string& text, cv::Point at, double size, int
 }  // namespace
 
 cv::Mat fieldQuiverImage(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,
-                         const std::string& method, int cell_px) {
-  const FieldPlotLayout L = fieldPlotLayout(rows, ds, home, method, static_cast<double>(cell_px));
+                         const std::string& method, int cell_px, const ReturnRatioOptions& rr) {
+  const FieldPlotLayout L = fieldPlotLayout(rows, ds, home, method, static_cast<double>(cell_px), rr);
   cv::Mat img(static_cast<int>(std::ceil(L.height)), static_cast<int>(std::ceil(L.width)), CV_8UC3,
               cv::Scalar(255, 255, 255));
   // Title, scaled down until it fits beside the legend.

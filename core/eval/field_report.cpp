@@ -318,7 +318,7 @@ std::string errorColourHex(double error) {
 }
 
 FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,
-                                const std::string& method, double cell_px) {
+                                const std::string& method, double cell_px, const ReturnRatioOptions& rr) {
   if (!(cell_px >= 4)) throw std::invalid_argument("field plot: cell_px must be >= 4");
   const GridLayout& g = requireGrid(ds);
   const std::vector<const FieldRow*> mine = rowsOf(rows, home, method);
@@ -327,7 +327,7 @@ FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset
   std::vector<FieldRow> own;
   for (const FieldRow* r : mine) own.push_back(*r);
   FieldPlotLayout L;
-  L.summary = summarizeField(own, ds, {}).front();
+  L.summary = summarizeField(own, ds, rr).front();
   const double deg = rad2deg(1.0);
   L.title = method + ", home " + home + ": AAE " + cellText(L.summary.aae_mean, 1, deg) + " deg (median " +
             cellText(L.summary.aae_median, 1, deg) + "), RR " + cellText(L.summary.return_ratio, 2, 1.0);
@@ -364,8 +364,8 @@ FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset
 }
 
 std::string fieldQuiverSvg(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,
-                           const std::string& method) {
-  const FieldPlotLayout L = fieldPlotLayout(rows, ds, home, method, 36.0);
+                           const std::string& method, const ReturnRatioOptions& rr) {
+  const FieldPlotLayout L = fieldPlotLayout(rows, ds, home, method, 36.0, rr);
   SvgWriter svg(L.width, L.height);
   svg.rect(0, 0, L.width, L.height, fillStyle("#ffffff"));
   svg.text(L.legend_x / 2, 20, L.title, textStyle(13, SvgAnchor::Middle, true));

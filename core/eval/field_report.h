@@ -104,8 +104,9 @@ struct FieldPlotLayout {
   }
 };
 // Throws std::invalid_argument when no row has this home and method (or cell_px < 4).
+// `rr` as given to summarizeField (the title's return ratio).
 FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,
-                                const std::string& method, double cell_px);
+                                const std::string& method, double cell_px, const ReturnRatioOptions& rr = {});
 
 // Quiver plot of one home and method: unit arrows at the cells, coloured from green (0 deg)
 // through yellow to red (180 deg), failed cells as grey dots, home as a ring with a dot, a
@@ -113,8 +114,8 @@ FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset
 // per cell with a direction. Throws std::invalid_argument when no row has home and method.
 // The PNG version draws the same with OpenCV (anti-aliased arrows), `cell_px` per spacing.
 std::string fieldQuiverSvg(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,
-                           const std::string& method);
+                           const std::string& method, const ReturnRatioOptions& rr = {});
 cv::Mat fieldQuiverImage(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,
-                         const std::string& method, int cell_px = 40);  // BGR
+                         const std::string& method, int cell_px = 40, const ReturnRatioOptions& rr = {});  // BGR
 
 }  // namespace hl

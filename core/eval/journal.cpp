@@ -82,7 +82,9 @@ Journal::Journal(std::filesystem::path path, const std::string& fingerprint) : p
   bool fresh = true;
   if (std::filesystem::exists(path_)) {
     const std::string text = readAll(path_);
-    if (!text.empty()) {
+    // A kill while the header was being written leaves a prefix of it: start afresh.
+    const bool torn_header = text.size() < header.size() && header.compare(0, text.size(), text) == 0;
+    if (!text.empty() && !torn_header) {
       if (text.rfind(kMagic, 0) != 0)
         throw fileError(path_, "not a HomingLab journal; delete it to start over");
       if (text.compare(0, header.size(), header) != 0)

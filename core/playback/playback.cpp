@@ -57,17 +57,21 @@ void record(Motion& m, const MoveResult& r) {
 }
 
 // Algorithm 2 lines 9-12: turn to the sonar histogram's heading closest to the goal g_a a
-// (plus pi when d < 0), drive one short step, re-read the sonar, choose again, until
-// g_d |d| (at most max_step) has been covered. The goal keeps its direction in the odometry
-// frame while the robot turns, so each re-choice aims at the same place.
+// (plus pi when d < 0), drive one short step, re-read the sonar, choose again, until the
+// point of the HSV motion is reached or g_d |d| (at most max_step) has been covered. The
+// point is kept in the odometry frame, so each re-choice after a detour aims at it.
 Motion rhsvDrive(const HomingVector& v, const HomingInput& in, const RhsvOptions& ro, const PlaybackOptions& o,
                  const Environment& env, Robot& robot, Rng& rng) {
   Motion m;
   if (!v.heading_change || !v.distance) return m;  // an ok RHSV vector has both
   const double a = *v.heading_change;
   const double goal_robot = wrap(ro.hsv.g_a * a + (std::cos(v.direction - a) < 0 ? kPi : 0.0));
-  const double goal_odometry = wrap(robot.odometry().heading + goal_robot);
   const double total = std::min(ro.hsv.g_d * std::abs(*v.distance), o.max_step);
+  // The point the HSV motion would reach, in the odometry frame: after a detour the robot
+  // re-aims at it (seed 000 section 3.3: "until the point is reached or d has been travelled").
+  const Pose start_odometry = robot.odometry();
+  const double goal_x = start_odometry.x + total * std::cos(start_odometry.heading + goal_robot);
+  const double goal_y = start_odometry.y + total * std::sin(start_odometry.heading + goal_robot);
   std::optional<SonarRanges> sonar = in.sonar;
   double covered = 0.0;
   bool first = true;
@@ -76,7 +80,9 @@ Motion rhsvDrive(const HomingVector& v, const HomingInput& in, const RhsvOptions
     if (first) {
       heading = rhsvTravelHeading(v, in, ro);
     } else {
-      const double goal_now = wrap(goal_odometry - robot.odometry().heading);
+      const Pose here = robot.odometry();
+      if (std::hypot(goal_x - here.x, goal_y - here.y) < 0.5 * o.sonar_step) break;  // the point is reached
+      const double goal_now = wrap(std::atan2(goal_y - here.y, goal_x - here.x) - here.heading);
       heading = sonar ? SonarHistogram(in.sonar_config, *sonar, ro.sonar).chooseHeading(goal_now) : goal_now;
     }
     if (!heading) {
@@ -151,6 +157,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
 
   std::optional<double> previous_distance, previous_world_direction;
   double step_length = options.step_length, previous_rotate = 0.0;
+  bool moved_since_view = true;
   int failures = 0;
   for (int k = 0; k < options.max_steps && run.stop_reason.empty(); ++k) {
     ctx.throwIfCancelled();
@@ -178,7 +185,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     in.step = k;
     // Wide-baseline matching every step, or once per tracked run (again while a tracked
     // method has not started: nothing else can start it).
-    const bool started = tracked && tracker.started() && (!ekf || ekf->started());
+    const bool started = tracked && tracker.started() && (ekf ? ekf->started() : failures == 0);
     TrackedFrame frame;
     if (!started) {
       const HomeMatcher::Result m = matcher.match(obs.view);
@@ -196,7 +203,9 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
       MatchTracker::Frame f = tracker.step(obs.view, previous_rotate);
       s.track_seconds = secondsSince(t);
       in.matches = std::move(f.correspondences);
-      frame.dt = 1.0;                     // one unit per step (the EKF's speed is per step)
+      // One time unit per step (the EKF's speed is per step); none when the robot stayed put
+      // (a failed step), so the constant-velocity model predicts no motion that did not happen.
+      frame.dt = moved_since_view ? 1.0 : 0.0;
       frame.turn_rate = previous_rotate;  // rad per step: the turn commanded since the last view
       frame.bearings = std::move(f.bearings);
     }
@@ -231,6 +240,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     if (!v.ok()) {  // the robot stays where it is; a run gives up after max_failures in a row
       finish(++failures >= options.max_failures ? "failed" : "");
       previous_rotate = 0.0;
+      moved_since_view = false;
       continue;
     }
     failures = 0;
@@ -248,7 +258,10 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
       previous_world_direction = world;
       converged = converged || step_length < options.min_step;
     }
-    if (converged) {
+    // Algorithms 1 and 2 are do-while loops: the last comparison's motion is still executed
+    // before the loop condition ends the run. The other controllers stop without moving.
+    const bool move_then_stop = ctl == Controller::Hsv || ctl == Controller::Rhsv;
+    if (converged && !move_then_stop) {
       finish("converged");
       break;
     }
@@ -271,7 +284,9 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     s.drive = m.drive;
     s.travel = m.travel;
     s.collided = m.collided;
-    previous_rotate = m.rotate;
+    // A grid database never turns the robot: its views all have the database's heading.
+    previous_rotate = env.fixedHeading() ? 0.0 : m.rotate;
+    moved_since_view = true;
     if (m.collided) ++run.collisions;
     if (m.collided && options.stop_on_collision)
       finish("collision");
@@ -280,7 +295,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     else if (m.blocked)
       finish("blocked");
     else
-      finish("");
+      finish(converged ? "converged" : "");
   }
   if (run.stop_reason.empty()) run.stop_reason = "max-steps";
   run.path = robot.path();

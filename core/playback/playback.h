@@ -11,12 +11,13 @@
 //   print(run.final_error, run.steps.size(), run.path_length, run.collisions, run.stop_reason);
 //
 // How each method family moves (the controller is chosen by the method's name):
-// - "hsv": Algorithm 1. Rotate by g_a a, then drive g_d d; stop when shouldStop() (the
-//   HsvOptions stop rule) says so.
+// - "hsv": Algorithm 1. Rotate by g_a a, then drive g_d d; when shouldStop() (the HsvOptions
+//   stop rule) says so, the run ends after that motion (Algorithms 1 and 2 are do-while loops:
+//   capture, compare, move, then test).
 // - "rhsv": Algorithm 2. The same vector; the travel heading comes from the sonar histogram
 //   (rhsvTravelHeading), the robot turns to it and drives in short steps of `sonar_step`,
-//   re-reading the sonar and re-choosing the heading each short step, until g_d d has been
-//   covered; blocked everywhere ends the run ("blocked").
+//   re-reading the sonar and re-choosing the heading each short step, until the point of the
+//   HSV motion is reached or g_d d has been covered; blocked everywhere ends the run ("blocked").
 // - methods with a metric distance ("rigid"): turn to the direction, drive
 //   min(distance, max_step); stop when distance < hsv.dtol.
 // - bearing-only methods (argyros, goedeme-ransac, alv, predsearch, grad-*): turn to the
@@ -43,15 +44,17 @@
 //   step usually fails again, so "failed" follows after max_failures.
 // - Every drive is at most max_step. HSV drives backwards when d < 0 (Algorithm 1 translates
 //   by g_d d); RHSV turns to the chosen heading (g_a a + pi for d < 0) and drives forwards.
-// - RHSV keeps the goal direction fixed in the odometry frame during its short steps, so each
-//   re-choice aims at the same place; "blocked" (no admissible heading) ends the run, which
-//   seed 000 never reports.
+// - RHSV keeps the goal point (where the HSV motion would end) in the odometry frame during
+//   its short steps, so each re-choice after a detour aims at it; "blocked" (no admissible
+//   heading) ends the run, which seed 000 never reports.
 // - Bearing-only methods: the fixed step with halving is this runner's (seed 002 evaluates
 //   vector fields only; EVALUATION.md's return ratio uses a fixed step). The 90 degree test
 //   uses the odometry heading, which is all the robot knows.
 // - goedeme-ekf: one image per step (seed 001 tracks at frame rate while driving). Each
-//   TrackedFrame has dt = 1 (speed in map units per step) and turn_rate = the turn commanded
-//   since the previous view, in rad per step. The EKF's model (seed 001 eq. 5) moves along the
+//   TrackedFrame has dt = 1 (speed in map units per step; 0 after a failed step, when the
+//   robot did not move) and turn_rate = the turn commanded since the previous view, in rad per
+//   step (0 on grid databases, where the robot never turns). A tracked method other than
+//   goedeme-ekf matches wide-baseline again after a failed vector. The EKF's model (seed 001 eq. 5) moves along the
 //   old heading and then turns, while the robot turns and then drives; after the first turn
 //   towards home the turns are small, and so is the mismatch. "Close enough" (seed 001) is
 //   relative_distance < relative_stop.

@@ -31,7 +31,7 @@ rc=$?
 [ ! -f "$tmp/run/omni-structure.csv" ] || fail "results written by a killed run"
 
 "$cli" experiment "${opts[@]}" --threads 2 --out "$tmp/run" >"$tmp/resumed.out" 2>"$tmp/resumed.err" || fail "resumed run failed"
-grep -q "resuming, [1-9][0-9]* trials already done" "$tmp/resumed.err" || fail "the rerun did not resume"
+grep -q "resuming, [1-9][0-9]* of 8 units already done" "$tmp/resumed.err" || fail "the rerun did not resume"
 [ ! -f "$journal" ] || fail "journal left after the finished run"
 "$cli" experiment "${opts[@]}" --threads 1 --quiet --out "$tmp/fresh" >"$tmp/fresh.out" 2>"$tmp/fresh.err" || fail "fresh run failed"
 [ "$(untimed "$tmp/run/omni-structure.csv")" = "$(untimed "$tmp/fresh/omni-structure.csv")" ] ||

@@ -78,6 +78,14 @@ TEST_F(Merge, FieldShardsGiveTheFullRunsRows) {
              (d / "s1.csv").string()});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("twice"), std::string::npos) << bad.err;
+  // A shard of another run (other methods): its JSON's fingerprint differs.
+  const Result other = cli({"field", room(), "--home", "g_4_8", "--method", "alv", "--quiet", "--cache", cache(),
+                            "--shard", "2/3", "--out", (d / "other.csv").string()});
+  ASSERT_EQ(other.code, 0) << other.err;
+  bad = cli({"merge", "--dataset", room(), "--out", (d / "x").string(), (d / "s1.csv").string(),
+             (d / "other.csv").string(), (d / "s3.csv").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("other options"), std::string::npos) << bad.err;
   bad = cli({"merge", "--out", (d / "x").string(), (d / "s1.csv").string()});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("--dataset"), std::string::npos) << bad.err;

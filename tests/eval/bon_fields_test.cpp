@@ -1,6 +1,7 @@
 // The bon-fields experiment: seed 002 section 4.2's findings, loosely, over enough random
 // layouts with a fixed seed (on a 0.5 m grid to stay fast; the field is the same function
-// sampled more coarsely), and identical output for any thread count.
+// sampled more coarsely), identical output for any thread count, and the experiment's units
+// (one setting each, as exact text) giving the whole run's files.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 
 #include "eval/bon_fields.h"
 #include "eval/bon_fields_report.h"
+#include "eval/bon_fields_units.h"
 
 namespace hl {
 namespace {
@@ -113,6 +115,129 @@ TEST(BonFields, SameBytesForAnyThreadCount) {
   // Another seed gives other layouts.
   o.seed = 7;
   EXPECT_NE(bonFieldsCsv(runBonFields(o)), bonFieldsCsv(one));
+}
+
+// The files of a result, for byte comparisons.
+std::vector<ExperimentFile> filesOf(const BonFieldsResult& r) {
+  std::vector<ExperimentFile> f = {
+      {"csv", bonFieldsCsv(r)}, {"json", bonFieldsJson(r)}, {"summary", bonFieldsSummary(r)}};
+  for (auto& svg : bonFieldsFigures(r, bonExample(r.options))) f.push_back(std::move(svg));
+  return f;
+}
+
+TEST(BonFields, SettingsAloneGiveTheWholeRunThroughTheirText) {
+  BonFieldsOptions o;
+  o.sweeps = {"landmarks", "compass"};
+  o.methods = {"alv", "predsearch", "grad-nw"};
+  o.trials = 3;
+  o.predsearch_trials = 1;
+  o.sim.grid_step = 1.0;
+  o.timings = false;
+  o.threads = 2;
+  const BonFieldsResult whole = runBonFields(o);
+  const auto settings = bonFieldsSettings(o);
+  ASSERT_EQ(settings.size(), 6u + 7u);
+  ASSERT_EQ(whole.rows.size(), settings.size() * o.methods.size());
+  EXPECT_EQ(bonFieldsSettings(BonFieldsOptions{}).size(), 29u);  // the default sweeps
+
+  BonFieldsOptions single = o;
+  single.threads = 1;  // as a unit runs
+  std::vector<std::string> texts;
+  for (size_t u = 0; u < settings.size(); ++u) {
+    const BonFieldsResult one = runBonFieldsSetting(single, u, {});
+    ASSERT_EQ(one.rows.size(), o.methods.size());
+    BonFieldsResult slice;
+    slice.rows.assign(whole.rows.begin() + static_cast<long>(u * o.methods.size()),
+                      whole.rows.begin() + static_cast<long>((u + 1) * o.methods.size()));
+    texts.push_back(bonUnitText(one));
+    EXPECT_EQ(texts.back(), bonUnitText(slice)) << "setting " << u;
+    EXPECT_EQ(one.rows.front().sweep, settings[u].sweep);
+    EXPECT_EQ(one.rows.front().value, settings[u].value);
+  }
+  const BonFieldsResult joined = parseBonUnits(o, texts);
+  const auto a = filesOf(whole), b = filesOf(joined);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].content, b[k].content) << a[k].name;
+  EXPECT_THROW(runBonFieldsSetting(o, settings.size()), std::invalid_argument);
+}
+
+TEST(BonFields, UnitTextRoundTripsEveryValueExactly) {
+  BonFieldsOptions o;
+  o.sweeps = {"compass"};
+  o.methods = {"alv", "grad-kw"};
+  const auto settings = bonFieldsSettings(o);
+  // Values no short decimal holds: times, thirds, tiny and huge numbers, a negative zero.
+  std::vector<std::string> texts;
+  std::vector<BonRow> rows;
+  double x = 1.0 / 3.0;
+  for (size_t u = 0; u < settings.size(); ++u) {
+    BonFieldsResult one;
+    one.seconds = 0.1 + 0.2 + static_cast<double>(u);
+    for (const auto& m : o.methods) {
+      BonRow r;
+      r.method = m;
+      r.sweep = settings[u].sweep;
+      r.variable = settings[u].variable;
+      r.value = settings[u].value;
+      r.trials = 7;
+      x = std::nextafter(x * 1.7, 10.0);
+      r.ideal_deg = Summary{3, x, x / 7, -0.0, 1e-300, 2.2250738585072014e-308, 1.7976931348623157e308};
+      if (u % 2 == 0) r.pair_deg = Summary{1, x * 3, 0.0, x * 3, x * 3, x * 3, x * 3};
+      r.return_ratio = 2.0 / 3.0;
+      r.failed_share = x / 1e9;
+      r.seconds = x * 1e-7;
+      r.vectors = 1234567890123LL;
+      one.rows.push_back(r);
+      rows.push_back(r);
+    }
+    texts.push_back(bonUnitText(one));
+  }
+  const BonFieldsResult back = parseBonUnits(o, texts);
+  ASSERT_EQ(back.rows.size(), rows.size());
+  auto same = [](const std::optional<Summary>& a, const std::optional<Summary>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    if (!a) return true;
+    return a->n == b->n && a->mean == b->mean && a->sd == b->sd && a->median == b->median && a->p90 == b->p90 &&
+           a->min == b->min && a->max == b->max && std::signbit(a->median) == std::signbit(b->median);
+  };
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const BonRow &a = rows[k], &b = back.rows[k];
+    EXPECT_EQ(a.method, b.method);
+    EXPECT_EQ(a.trials, b.trials);
+    EXPECT_TRUE(same(a.ideal_deg, b.ideal_deg)) << k;
+    EXPECT_TRUE(same(a.pair_deg, b.pair_deg)) << k;
+    EXPECT_FALSE(b.target_m.has_value());
+    EXPECT_EQ(a.return_ratio, b.return_ratio);
+    EXPECT_EQ(a.failed_share, b.failed_share);
+    EXPECT_EQ(a.seconds, b.seconds);
+    EXPECT_EQ(a.vectors, b.vectors);
+  }
+  double seconds = 0.0;  // summed over the units, in unit order
+  for (size_t u = 0; u < settings.size(); ++u) seconds += 0.1 + 0.2 + static_cast<double>(u);
+  EXPECT_EQ(back.seconds, seconds);
+
+  // Texts that are not one per setting, rows out of order, a bad number: named errors.
+  auto error = [&](const std::vector<std::string>& t) {
+    try {
+      parseBonUnits(o, t);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error({texts.begin(), texts.end() - 1}).find("6 units given for 7 settings"), std::string::npos);
+  std::vector<std::string> bad = texts;
+  const size_t cut = bad[2].find('\n') + 1;
+  bad[2] = bad[2].substr(cut) + bad[2].substr(0, cut);  // grad-kw before alv
+  EXPECT_NE(error(bad).find("unit 2: "), std::string::npos) << error(bad);
+  EXPECT_NE(error(bad).find("expected alv"), std::string::npos) << error(bad);
+  bad = texts;
+  bad[1].replace(bad[1].find(",7,") + 3, 1, "x");  // ideal_n (value 2, trials 7, ideal_n 3)
+  EXPECT_NE(error(bad).find("unit 1: "), std::string::npos) << error(bad);
+  EXPECT_NE(error(bad).find("ideal_n"), std::string::npos) << error(bad);
+  bad = texts;
+  bad[4] = texts[5];  // another setting's rows
+  EXPECT_NE(error(bad).find("unit 4: "), std::string::npos) << error(bad);
 }
 
 TEST(BonFields, RejectsBadOptionsAndStopsWhenCancelled) {

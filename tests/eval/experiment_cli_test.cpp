@@ -1,8 +1,10 @@
-// hominglab-cli experiment: dispatch by name, the bon-fields files at a small size, bad
-// input and cancellation.
+// hominglab-cli experiment: dispatch by name, the bon-fields files at a small size, the same
+// bytes whole, on any thread count, resumed from a journal and merged from shards, bad input
+// and cancellation.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +12,8 @@
 #include "commands.h"
 #include "dataset/csv.h"
 #include "eval/bon_fields_report.h"
+#include "eval/experiments.h"
+#include "eval/journal.h"
 #include "testing.h"
 
 namespace hl {
@@ -104,17 +108,26 @@ TEST(ExperimentCli, BonFieldsWritesCsvJsonAndFigures) {
 
 TEST(ExperimentCli, BadOptionsExitTwo) {
   test::TempDir tmp;
-  const std::string out = (tmp.path() / "x").string();
-  const CliRun method = cli({"bon-fields", "--out", out, "--methods", "alv,hsv", "--quiet"});
+  // One folder per case: the CLI opens the journal (named by the options) before the options
+  // are read, so a bad run leaves one there, which a run with other options refuses.
+  auto bad = [&](const std::string& dir, std::vector<std::string> options) {
+    const std::string out = (tmp.path() / dir).string();
+    std::vector<std::string> args = {"bon-fields", "--out", out, "--quiet"};
+    args.insert(args.end(), options.begin(), options.end());
+    const CliRun r = cli(args);
+    EXPECT_FALSE(fs::exists(fs::path(out) / "bon-fields.csv")) << dir;  // no results
+    return r;
+  };
+  const CliRun method = bad("method", {"--methods", "alv,hsv"});
   EXPECT_EQ(method.code, 2);
   EXPECT_NE(method.err.find("hsv"), std::string::npos);
-  const CliRun trials = cli({"bon-fields", "--out", out, "--trials", "0", "--quiet"});
+  const CliRun trials = bad("trials", {"--trials", "0"});
   EXPECT_EQ(trials.code, 2);
   EXPECT_NE(trials.err.find("--trials"), std::string::npos);
-  const CliRun sweep = cli({"bon-fields", "--out", out, "--sweeps", "tilt", "--quiet"});
+  const CliRun sweep = bad("sweep", {"--sweeps", "tilt"});
   EXPECT_EQ(sweep.code, 2);
+  EXPECT_NE(sweep.err.find("tilt"), std::string::npos);
   EXPECT_EQ(cli({"bon-fields", "--trials", "3"}).code, 2);  // --out is required
-  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(ExperimentCli, CancelledRunExits130AndWritesNothing) {
@@ -126,7 +139,67 @@ TEST(ExperimentCli, CancelledRunExits130AndWritesNothing) {
   const CliRun r = cli(args, &stop);
   EXPECT_EQ(r.code, 130);
   EXPECT_NE(r.err.find("interrupted"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_FALSE(fs::exists(dir / "bon-fields.csv"));  // no results; finished units would be journalled
+}
+
+// Every file of a folder by name (the journal and shard files included, to see leftovers).
+std::map<std::string, std::string> folder(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = test::readText(e.path());
+  return files;
+}
+
+TEST(ExperimentCli, BonFieldsSameFilesWholeResumedAndMergedFromShards) {
+  test::TempDir tmp;
+  const std::vector<std::string> opts = {
+      "--trials", "4",         "--predsearch-trials",        "2",           "--sweeps", "compass", "--grid-step",
+      "1",        "--methods", "alv,predsearch-abs,grad-nw", "--no-timings"};
+  auto run = [&](const fs::path& dir, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"bon-fields", "--out", dir.string()};
+    args.insert(args.end(), opts.begin(), opts.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    return cli(args);
+  };
+  const CliRun one = run(tmp.path() / "one", {"--threads", "1", "--quiet"});
+  ASSERT_EQ(one.code, 0) << one.err;
+  const auto whole = folder(tmp.path() / "one");
+  ASSERT_EQ(whole.size(), 5u);  // csv, json, compass, target and example figures; no journal left
+  EXPECT_EQ(whole.count("bon-fields.csv"), 1u);
+  ASSERT_EQ(run(tmp.path() / "two", {"--threads", "2", "--quiet"}).code, 0);
+  EXPECT_EQ(folder(tmp.path() / "two"), whole);
+
+  // Three shards (units 0,3,6 / 1,4 / 2,5 of the 7 compass settings), merged.
+  const fs::path shards = tmp.path() / "shards";
+  std::vector<std::string> merge = {"hominglab-cli", "merge", "--out", (tmp.path() / "merged").string()};
+  for (const char* k : {"1/3", "2/3", "3/3"}) {
+    const CliRun s = run(shards, {"--shard", k, "--threads", "2", "--quiet"});
+    ASSERT_EQ(s.code, 0) << k << ": " << s.err;
+  }
+  const auto shard_files = folder(shards);
+  ASSERT_EQ(shard_files.size(), 3u);  // the shard files only
+  for (const auto& [name, text] : shard_files) merge.push_back((shards / name).string());
+  std::ostringstream out, err;
+  ASSERT_EQ(cli::run(merge, {out, err, nullptr}), 0) << err.str();
+  EXPECT_EQ(folder(tmp.path() / "merged"), whole);
+
+  // Resumed: a journal holding shard 1's units (as a killed run leaves it), then the command again.
+  const Experiment* e = findExperiment("bon-fields");
+  ASSERT_NE(e, nullptr);
+  ASSERT_TRUE(e->byUnits());
+  ExperimentArgs a = defaultArgs(*e);  // the values the CLI gives
+  for (size_t k = 0; k + 1 < opts.size(); k += 2) a.values[opts[k].substr(2)] = opts[k + 1];
+  a.values["no-timings"] = "true";
+  const fs::path resumed = tmp.path() / "resumed";
+  {
+    Journal j(resumed / ".bon-fields.journal", e->name + " " + argsJson(a));
+    const auto shard1 = nlohmann::json::parse(shard_files.at("bon-fields-shard-1-of-3.json"));
+    ASSERT_EQ(shard1["units"].size(), 3u);
+    for (const auto& [unit, text] : shard1["units"].items()) j.record(std::stoll(unit), text.get<std::string>());
+  }
+  const CliRun r = run(resumed, {"--threads", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming, 3 of 7 units already done"), std::string::npos) << r.err;
+  EXPECT_EQ(folder(resumed), whole);  // the journal is gone too
 }
 
 }  // namespace

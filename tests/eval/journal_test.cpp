@@ -55,6 +55,20 @@ TEST(Journal, TornRecordIsDroppedAndCutOff) {
   EXPECT_EQ(j.done().at(2), "again");
 }
 
+TEST(Journal, TornHeaderStartsAfresh) {
+  hl::test::TempDir tmp;
+  const auto path = tmp.path() / "run.journal";
+  { hl::Journal j(path, "x"); }
+  std::filesystem::resize_file(path, 10);  // killed while writing the header
+  {
+    hl::Journal j(path, "x");
+    EXPECT_EQ(j.resumed(), 0u);
+    j.record(4, "four");
+  }
+  hl::Journal j(path, "x");
+  EXPECT_EQ(j.resumed(), 1u);
+}
+
 TEST(Journal, CorruptPayloadFailsItsChecksum) {
   hl::test::TempDir tmp;
   const auto path = tmp.path() / "run.journal";

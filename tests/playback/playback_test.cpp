@@ -65,8 +65,10 @@ TEST(Playback, HsvConvergesInTheLab) {
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.steps[0].matches, 20);
   EXPECT_GT(r.initial_seconds, 0.0);
-  // One path pose per move: every step moved but the converged last one.
-  EXPECT_EQ(r.path.size(), r.steps.size());
+  // One path pose per move plus the start: every step moved, the converged last one too
+  // (Algorithm 1 is a do-while loop: the last comparison's motion is executed).
+  EXPECT_EQ(r.path.size(), r.steps.size() + 1);
+  EXPECT_GT(std::abs(r.steps.back().drive) + std::abs(r.steps.back().rotate), 0.0);
   double driven = 0;
   for (const auto& s : r.steps) driven += std::abs(s.drive);
   EXPECT_NEAR(r.path_length, driven, 1e-9);  // no noise, no collision: exactly as commanded
