@@ -66,9 +66,9 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
   std::string shard_text;
   bool restart = false;
   if (e->byUnits()) {
-    app.add_option("--shard", shard_text,
-                   "K/N: run only trials k with k mod N = K-1 and write " + name +
-                       "-shard-K-of-N.json for `hominglab-cli merge`");
+    app.add_option(
+        "--shard", shard_text,
+        "K/N: run only trials k with k mod N = K-1 and write " + name + "-shard-K-of-N.json for `hominglab-cli merge`");
     app.add_flag("--restart", restart, "discard the journal of an earlier interrupted run instead of resuming it");
   }
   std::vector<std::string> sub(args.begin() + 1, args.end());
@@ -104,8 +104,8 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
       shard = k - 1;
       shards = n;
     }
-    const std::string stem = shards > 1 ? name + "-shard-" + std::to_string(shard + 1) + "-of-" + std::to_string(shards)
-                                        : name;
+    const std::string stem =
+        shards > 1 ? name + "-shard-" + std::to_string(shard + 1) + "-of-" + std::to_string(shards) : name;
     const int units = e->units(a);  // checks the options before anything is written
     const std::filesystem::path journal_path = std::filesystem::path(out_dir) / ("." + stem + ".journal");
     if (restart) std::filesystem::remove(journal_path);

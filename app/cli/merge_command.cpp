@@ -40,8 +40,8 @@ int mergeExperiments(const std::vector<std::string>& files, const std::string& o
   for (const auto& f : files) texts.emplace_back(f, readFile(f));
   const ExperimentOutput out = mergeExperimentShards(texts);
   writeExperimentOutput(out_dir, out);
-  io.out << out.summary << "merged " << files.size() << " shards; wrote " << out.files.size() << " files to "
-         << out_dir << "\n";
+  io.out << out.summary << "merged " << files.size() << " shards; wrote " << out.files.size() << " files to " << out_dir
+         << "\n";
   return kExitOk;
 }
 
@@ -77,7 +77,8 @@ ReturnRatioOptions checkFieldShards(const std::vector<std::string>& files) {
     } else if (fp != fingerprint) {
       throw std::invalid_argument(json_file + ": a run with other options or homes than " + first);
     } else if (n != count) {
-      throw std::invalid_argument(json_file + ": shard " + shard + ", but " + first + " has N = " + std::to_string(count));
+      throw std::invalid_argument(json_file + ": shard " + shard + ", but " + first +
+                                  " has N = " + std::to_string(count));
     }
     if (!seen.insert(k).second) throw std::invalid_argument(json_file + ": shard " + shard + " given twice");
   }
@@ -93,7 +94,8 @@ ReturnRatioOptions checkFieldShards(const std::vector<std::string>& files) {
 
 int mergeFields(const std::vector<std::string>& files, const std::string& dataset, const LoadFlags& load, bool plot,
                 ReturnRatioOptions rr, const std::string& out_dir, Io io) {
-  if (dataset.empty()) throw CLI::ValidationError("--dataset", "merging field shards needs the dataset they were run on");
+  if (dataset.empty())
+    throw CLI::ValidationError("--dataset", "merging field shards needs the dataset they were run on");
   const ReturnRatioOptions recorded = checkFieldShards(files);
   if (!rr.step) rr.step = recorded.step;
   if (!rr.radius) rr.radius = recorded.radius;
@@ -139,8 +141,8 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
       writePng(dir / (stem + ".png"), fieldQuiverImage(rows, ds, s.home, s.method, 40, rr));
       plots += 2;
     }
-  io.out << fieldTable(sums) << "merged " << files.size() << " shards (" << rows.size() << " rows); wrote "
-         << 2 + plots << " files to " << out_dir << "\n";
+  io.out << fieldTable(sums) << "merged " << files.size() << " shards (" << rows.size() << " rows); wrote " << 2 + plots
+         << " files to " << out_dir << "\n";
   return kExitOk;
 }
 
@@ -175,8 +177,7 @@ int runMerge(const std::vector<std::string>& args, Io io) {
     if (json == files.size()) return mergeExperiments(files, out_dir, io);
     if (std::string e = rr.check(); !e.empty()) throw std::invalid_argument("--rr-*: " + e);
     if (csv == files.size()) return mergeFields(files, dataset, load, plot, rr, out_dir, io);
-    throw std::invalid_argument(
-        "merge: give either experiment shards (.json) or field shards (.csv), all of one run");
+    throw std::invalid_argument("merge: give either experiment shards (.json) or field shards (.csv), all of one run");
   } catch (...) {
     return reportException(app.get_name(), io);
   }

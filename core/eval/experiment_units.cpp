@@ -81,12 +81,9 @@ std::string runExperimentShard(const Experiment& e, const ExperimentArgs& a, int
   ctx.throwIfCancelled();
   nlohmann::json units = nlohmann::json::object();
   for (const auto& [u, text] : rows) units[std::to_string(u)] = text;
-  const nlohmann::json j{{"kind", kShardKind},
-                         {"program", std::string("hominglab-cli ") + kVersion},
-                         {"experiment", e.name},
-                         {"args", nlohmann::json::parse(argsJson(a))},
-                         {"shard", shard + 1},
-                         {"shards", shards},
+  const nlohmann::json j{{"kind", kShardKind},   {"program", std::string("hominglab-cli ") + kVersion},
+                         {"experiment", e.name}, {"args", nlohmann::json::parse(argsJson(a))},
+                         {"shard", shard + 1},   {"shards", shards},
                          {"units", units}};
   return j.dump(1) + "\n";
 }
@@ -130,9 +127,11 @@ ExperimentOutput mergeExperimentShards(const std::vector<std::pair<std::string, 
         throw std::invalid_argument("written by " + j.value("program", std::string("?")) + ", " + first_file + " by " +
                                     program + ": rerun all shards with one version");
       } else if (n != shards) {
-        throw std::invalid_argument("shards: " + std::to_string(n) + ", " + first_file + " says " + std::to_string(shards));
+        throw std::invalid_argument("shards: " + std::to_string(n) + ", " + first_file + " says " +
+                                    std::to_string(shards));
       }
-      if (k < 1 || k > n) throw std::invalid_argument("shard " + std::to_string(k) + " is not in 1.." + std::to_string(n));
+      if (k < 1 || k > n)
+        throw std::invalid_argument("shard " + std::to_string(k) + " is not in 1.." + std::to_string(n));
       if (!shard_seen.insert(k).second) throw std::invalid_argument("shard " + std::to_string(k) + " given twice");
       const int n_units = e->units(args);
       for (const auto& [key, value] : j.at("units").items()) {
@@ -145,7 +144,8 @@ ExperimentOutput mergeExperimentShards(const std::vector<std::pair<std::string, 
         }
         if (used != key.size() || u < 0 || u >= n_units)
           throw std::invalid_argument("unit '" + key + "' is not in 0.." + std::to_string(n_units - 1));
-        if (u % n != k - 1) throw std::invalid_argument("unit " + key + " does not belong to shard " + std::to_string(k));
+        if (u % n != k - 1)
+          throw std::invalid_argument("unit " + key + " does not belong to shard " + std::to_string(k));
         rows[u] = value.get<std::string>();
       }
     } catch (const nlohmann::json::exception& ex) {

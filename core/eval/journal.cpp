@@ -85,8 +85,7 @@ Journal::Journal(std::filesystem::path path, const std::string& fingerprint) : p
     // A kill while the header was being written leaves a prefix of it: start afresh.
     const bool torn_header = text.size() < header.size() && header.compare(0, text.size(), text) == 0;
     if (!text.empty() && !torn_header) {
-      if (text.rfind(kMagic, 0) != 0)
-        throw fileError(path_, "not a HomingLab journal; delete it to start over");
+      if (text.rfind(kMagic, 0) != 0) throw fileError(path_, "not a HomingLab journal; delete it to start over");
       if (text.compare(0, header.size(), header) != 0)
         throw fileError(path_, "journal of a run with other options; delete it to start over");
       valid = parseRecords(text, header.size(), done_);
@@ -97,8 +96,7 @@ Journal::Journal(std::filesystem::path path, const std::string& fingerprint) : p
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw fileError(path_, std::string("cannot open the journal: ") + std::strerror(errno));
   // Cut a torn last record off, so that appends follow the valid prefix.
-  if (::ftruncate(fd_, static_cast<off_t>(fresh ? 0 : valid)) != 0 ||
-      ::lseek(fd_, 0, SEEK_END) < 0) {
+  if (::ftruncate(fd_, static_cast<off_t>(fresh ? 0 : valid)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
     ::close(fd_);
     throw fileError(path_, std::string("cannot prepare the journal: ") + std::strerror(errno));
   }
@@ -120,8 +118,8 @@ std::map<long long, std::string> Journal::done() const {
 }
 
 void Journal::record(long long unit, const std::string& payload) {
-  const std::string rec =
-      "unit " + std::to_string(unit) + " " + std::to_string(payload.size()) + " " + fnv1aHex(payload) + "\n" + payload + "\n";
+  const std::string rec = "unit " + std::to_string(unit) + " " + std::to_string(payload.size()) + " " +
+                          fnv1aHex(payload) + "\n" + payload + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   if (fd_ < 0) throw fileError(path_, "journal already removed");
   writeAllFd(fd_, rec, path_);

@@ -45,8 +45,8 @@ class Merge : public ::testing::Test {
   std::string cache() const { return (tmp_.path() / "features.sqlite").string(); }
   std::string room() const { return (test::sourceRoot() / "datasets/room-panorama").string(); }
   Result field(const std::vector<std::string>& extra) {
-    std::vector<std::string> a{"field", room(), "--home", "g_4_8", "--method", "alv,argyros", "--quiet",
-                               "--cache", cache()};
+    std::vector<std::string> a{"field",       room(),    "--home",  "g_4_8", "--method",
+                               "alv,argyros", "--quiet", "--cache", cache()};
     a.insert(a.end(), extra.begin(), extra.end());
     return cli(a);
   }
@@ -56,11 +56,12 @@ TEST_F(Merge, FieldShardsGiveTheFullRunsRows) {
   const fs::path d = tmp_.path();
   ASSERT_EQ(field({"--out", (d / "full.csv").string()}).code, 0);
   for (int k = 1; k <= 3; ++k) {
-    const Result r = field({"--shard", std::to_string(k) + "/3", "--out", (d / ("s" + std::to_string(k) + ".csv")).string()});
+    const Result r =
+        field({"--shard", std::to_string(k) + "/3", "--out", (d / ("s" + std::to_string(k) + ".csv")).string()});
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  const Result m = cli({"merge", "--dataset", room(), "--plot", "--out", (d / "merged").string(), (d / "s3.csv").string(),
-                        (d / "s1.csv").string(), (d / "s2.csv").string()});
+  const Result m = cli({"merge", "--dataset", room(), "--plot", "--out", (d / "merged").string(),
+                        (d / "s3.csv").string(), (d / "s1.csv").string(), (d / "s2.csv").string()});
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_EQ(withoutTimes(test::readText(d / "merged/field.csv")), withoutTimes(test::readText(d / "full.csv")));
   EXPECT_NE(m.out.find("alv"), std::string::npos) << m.out;
@@ -70,12 +71,12 @@ TEST_F(Merge, FieldShardsGiveTheFullRunsRows) {
   EXPECT_GT(fs::file_size(d / "merged/field-g_4_8-argyros.png"), 1000u);
 
   // A missing shard, a repeated one, or no dataset: exit 2 with the reason.
-  Result bad = cli({"merge", "--dataset", room(), "--out", (d / "x").string(), (d / "s1.csv").string(),
-                    (d / "s2.csv").string()});
+  Result bad = cli(
+      {"merge", "--dataset", room(), "--out", (d / "x").string(), (d / "s1.csv").string(), (d / "s2.csv").string()});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("a shard is missing"), std::string::npos) << bad.err;
-  bad = cli({"merge", "--dataset", room(), "--out", (d / "x").string(), (d / "s1.csv").string(),
-             (d / "s1.csv").string()});
+  bad = cli(
+      {"merge", "--dataset", room(), "--out", (d / "x").string(), (d / "s1.csv").string(), (d / "s1.csv").string()});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("twice"), std::string::npos) << bad.err;
   // A shard of another run (other methods): its JSON's fingerprint differs.
@@ -94,8 +95,8 @@ TEST_F(Merge, FieldShardsGiveTheFullRunsRows) {
 
 TEST_F(Merge, ExperimentShardsGiveTheWholeRunsFiles) {
   const fs::path d = tmp_.path();
-  const std::vector<std::string> opts{"--trials", "2", "--max-steps", "2", "--view-size", "240x50", "--quiet",
-                                      "--threads", "1"};
+  const std::vector<std::string> opts{"--trials", "2",       "--max-steps", "2", "--view-size",
+                                      "240x50",   "--quiet", "--threads",   "1"};
   auto experiment = [&](std::vector<std::string> extra) {
     std::vector<std::string> a{"experiment", "omni-structure"};
     a.insert(a.end(), opts.begin(), opts.end());

@@ -99,7 +99,7 @@ TEST(Journal, OtherOptionsAreRefusedNamingTheFile) {
 }
 
 TEST(Journal, HashIsStable) {
-  EXPECT_EQ(hl::fnv1aHex(""), "cbf29ce484222325");  // the FNV-1a 64 offset basis
+  EXPECT_EQ(hl::fnv1aHex(""), "cbf29ce484222325");   // the FNV-1a 64 offset basis
   EXPECT_EQ(hl::fnv1aHex("a"), "af63dc4c8601ec8c");  // published FNV-1a test vector
 }
 
