@@ -22,3 +22,5 @@ cp "$tmp/field.png" "$here/field-room-alv-corner.png"
 "$build/app/cli/hominglab-cli" playback --world clutter --home 0,-1.5 --start 1.2,-0.3,180 --method rhsv \
   --preset table-4.1 --no-cache --out "$tmp/run" >/dev/null
 cp "$tmp/run/track.svg" "$here/playback-clutter-rhsv.svg"
+"$build/app/cli/hominglab-cli" experiment rhsv-tilt --quiet --out "$tmp/tilt" >/dev/null
+cp "$tmp/tilt/rhsv-tilt-errors.svg" "$here/rhsv-tilt-errors.svg"
