@@ -80,16 +80,7 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
     a.threads = threads;
     size_t vi = 0, fi = 0;
     for (const auto& o : e->options) a.values[o.name] = o.flag ? (flags[fi++] ? "true" : "false") : values[vi++];
-    std::mutex progress_mutex;
-    int last_percent = -1;
-    const JobContext ctx(io.cancel, [&](double f, std::string_view what) {
-      if (quiet) return;
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      const int percent = static_cast<int>(f * 100);
-      if (percent == last_percent) return;
-      last_percent = percent;
-      io.err << "\r" << name << ": " << percent << " % (" << what << ")      " << std::flush;
-    });
+    const JobContext ctx(io.cancel, percentProgress(name, io.err, quiet));
     if (!e->byUnits()) {
       const ExperimentOutput out = runExperiment(*e, a, nullptr, ctx);
       if (!quiet) io.err << "\n";

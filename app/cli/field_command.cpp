@@ -171,16 +171,7 @@ int runField(const std::vector<std::string>& args, Io io) {
     if (journal->resumed() > 0 && !quiet)
       io.err << "field: resuming, " << journal->resumed() << " pairs already done (" << journal_path.string() << ")\n";
 
-    std::mutex progress_mutex;
-    int last_percent = -1;
-    const JobContext ctx(io.cancel, [&](double f, std::string_view what) {
-      if (quiet) return;
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      const int percent = static_cast<int>(f * 100);
-      if (percent == last_percent) return;
-      last_percent = percent;
-      io.err << "\rfield: " << percent << " % (" << what << ")      " << std::flush;
-    });
+    const JobContext ctx(io.cancel, percentProgress("field", io.err, quiet));
     const auto misses0 = cache ? cache->stats().misses : 0;
     const std::vector<FieldRow> rows = computeGridField(ds, homes, o, cache.get(), journal.get(), ctx);
     if (!quiet) {

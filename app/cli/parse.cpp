@@ -1,5 +1,9 @@
 #include "parse.h"
 
+#include <memory>
+#include <mutex>
+#include <ostream>
+
 #include "dataset/csv.h"
 #include "dataset/errors.h"
 
@@ -77,6 +81,22 @@ std::pair<int, int> parseShard(const std::string& text, const std::string& optio
   if (!k || !n || *n < 1 || *k < 1 || *k > *n || *n > 1000000)
     throw CLI::ValidationError(option, "'" + text + "' is not K/N with 1 <= K <= N (e.g. 3/8)");
   return {static_cast<int>(*k), static_cast<int>(*n)};
+}
+
+ProgressFn percentProgress(const std::string& label, std::ostream& err, bool quiet) {
+  if (quiet) return nullptr;
+  struct State {
+    std::mutex mutex;
+    int last_percent = -1;
+  };
+  auto state = std::make_shared<State>();
+  return [state, label, &err](double f, std::string_view what) {
+    std::lock_guard<std::mutex> lock(state->mutex);
+    const int percent = static_cast<int>(f * 100);
+    if (percent == state->last_percent) return;
+    state->last_percent = percent;
+    err << "\r" << label << ": " << percent << " % (" << what << ")      " << std::flush;
+  };
 }
 
 }  // namespace hl::cli
