@@ -110,6 +110,13 @@ ClosedLoopOptions closedLoopOptions(const ExperimentArgs& a) {
   return o;
 }
 
+std::pair<int, int> unitOf(const std::string& name, int unit, int trials, size_t conditions) {
+  if (unit < 0 || unit >= trials * static_cast<int>(conditions))
+    throw std::invalid_argument(name + ": unit " + std::to_string(unit) + " is outside [0, " +
+                                std::to_string(trials * static_cast<int>(conditions)) + ")");
+  return {unit / trials, unit % trials};
+}
+
 std::uint64_t trialSeed(const ClosedLoopOptions& o, int trial) {
   return hashCombine(o.seed, static_cast<std::uint64_t>(trial));
 }

@@ -58,6 +58,10 @@ struct ClosedLoopOptions {
 std::vector<ExperimentOption> closedLoopOptionList(const ClosedLoopOptions& d, const std::string& view_help);
 ClosedLoopOptions closedLoopOptions(const ExperimentArgs& a);
 
+// Condition index and trial of unit `unit` (unit = condition x trials + trial); throws
+// std::invalid_argument naming experiment `name` outside [0, trials x conditions).
+std::pair<int, int> unitOf(const std::string& name, int unit, int trials, size_t conditions);
+
 // hashCombine(seed, trial): the seed of trial `trial` (all conditions).
 std::uint64_t trialSeed(const ClosedLoopOptions& o, int trial);
 

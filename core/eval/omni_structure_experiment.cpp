@@ -177,12 +177,8 @@ Experiment omniStructureExperiment() {
   e.run_unit = [](const ExperimentArgs& a, int unit, const JobContext& ctx) {
     const OmniStructureOptions o = omniStructureOptions(a);
     const auto conditions = omniStructureConditions();
-    const int n = o.base.trials * static_cast<int>(conditions.size());
-    if (unit < 0 || unit >= n)
-      throw std::invalid_argument("omni-structure: unit " + std::to_string(unit) + " is outside [0, " +
-                                  std::to_string(n) + ")");
-    const std::string& condition = conditions[static_cast<size_t>(unit / o.base.trials)];
-    const int t = unit % o.base.trials;
+    const auto [c, t] = unitOf("omni-structure", unit, o.base.trials, conditions.size());
+    const std::string& condition = conditions[static_cast<size_t>(c)];
     const TrialPoses p = omniStructurePoses(o, t);
     PlaybackOptions po = trialPlaybackOptions(o.base, omniStructureMethod(condition), t);
     po.track = true;  // both: wide-baseline matches once, then KLT

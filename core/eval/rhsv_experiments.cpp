@@ -30,14 +30,6 @@ ClosedLoopOptions clutterDefaults() {
 
 ViewSpec stripSpec(const ClosedLoopOptions& o) { return simStripSpec(o.view_width, o.view_height); }
 
-// Condition and trial of a unit; throws std::invalid_argument outside the experiment.
-std::pair<int, int> unitOf(const std::string& name, int unit, int trials, size_t conditions) {
-  if (unit < 0 || unit >= trials * static_cast<int>(conditions))
-    throw std::invalid_argument(name + ": unit " + std::to_string(unit) + " is outside [0, " +
-                                std::to_string(trials * static_cast<int>(conditions)) + ")");
-  return {unit / trials, unit % trials};
-}
-
 ClosedLoopSpec tiltSpec(const RhsvTiltOptions& o) {
   ClosedLoopSpec s;
   s.experiment = "rhsv-tilt";
