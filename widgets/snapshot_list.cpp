@@ -3,6 +3,7 @@
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -14,10 +15,13 @@ namespace hl {
 SnapshotList::SnapshotList(QWidget* parent)
     : QWidget(parent),
       model_(new SnapshotListModel(this)),
+      set_proxy_(new QSortFilterProxyModel(this)),
       proxy_(new QSortFilterProxyModel(this)),
       filter_(new QLineEdit),
       table_(new QTableView) {
-  proxy_->setSourceModel(model_);
+  set_proxy_->setSourceModel(model_);
+  set_proxy_->setFilterKeyColumn(SnapshotListModel::Set);
+  proxy_->setSourceModel(set_proxy_);
   proxy_->setFilterKeyColumn(-1);  // any column
   proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
 
@@ -51,6 +55,7 @@ SnapshotList::SnapshotList(QWidget* parent)
 
 void SnapshotList::setDataset(std::shared_ptr<const Dataset> dataset) {
   filter_->clear();
+  setSetFilter({});
   bool any_cell = false;
   if (dataset)
     for (const auto& s : dataset->snapshots) any_cell = any_cell || s.cell.has_value();
@@ -72,10 +77,15 @@ int SnapshotList::currentSnapshot() const { return current_; }
 
 bool SnapshotList::selectSnapshot(int index) {
   if (index < 0 || index >= model_->rowCount()) return false;
-  QModelIndex row = proxy_->mapFromSource(model_->index(index, 0));
+  const auto rowOf = [&] { return proxy_->mapFromSource(set_proxy_->mapFromSource(model_->index(index, 0))); };
+  QModelIndex row = rowOf();
   if (!row.isValid()) {
     filter_->clear();
-    row = proxy_->mapFromSource(model_->index(index, 0));
+    row = rowOf();
+  }
+  if (!row.isValid()) {
+    setSetFilter({});
+    row = rowOf();
   }
   table_->selectionModel()->setCurrentIndex(row, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
   table_->scrollTo(row);
@@ -85,6 +95,20 @@ bool SnapshotList::selectSnapshot(int index) {
 bool SnapshotList::selectId(const QString& id) { return selectSnapshot(model_->rowOf(id)); }
 
 void SnapshotList::setFilterText(const QString& text) { filter_->setText(text); }
+
+void SnapshotList::setSetFilter(const QString& set) {
+  set_filter_ = set;
+  set_proxy_->setFilterRegularExpression(
+      set.isEmpty() ? QRegularExpression() : QRegularExpression("^" + QRegularExpression::escape(set) + "$"));
+}
+
+std::vector<bool> SnapshotList::inSetFilter() const {
+  std::vector<bool> in(static_cast<size_t>(model_->rowCount()), set_filter_.isEmpty());
+  if (set_filter_.isEmpty()) return in;
+  for (int r = 0; r < set_proxy_->rowCount(); ++r)
+    in[static_cast<size_t>(set_proxy_->mapToSource(set_proxy_->index(r, 0)).row())] = true;
+  return in;
+}
 
 int SnapshotList::visibleCount() const { return proxy_->rowCount(); }
 

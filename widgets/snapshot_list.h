@@ -8,6 +8,7 @@
 //   list->selectId("home-0");
 
 #include <memory>
+#include <vector>
 
 #include <QString>
 #include <QWidget>
@@ -38,6 +39,11 @@ class SnapshotList : public QWidget {
   bool selectSnapshot(int index);
   bool selectId(const QString& id);
   void setFilterText(const QString& text);
+  // Shows only the snapshots of one set ("home", "current", a route); "" shows all.
+  void setSetFilter(const QString& set);
+  QString setFilter() const { return set_filter_; }
+  // Per snapshot: does the set filter let it through (the map view shows the same ones).
+  std::vector<bool> inSetFilter() const;
   // Number of rows the filter lets through.
   int visibleCount() const;
 
@@ -46,7 +52,9 @@ class SnapshotList : public QWidget {
 
  private:
   SnapshotListModel* model_;
+  QSortFilterProxyModel* set_proxy_;  // the set filter, under the text filter
   QSortFilterProxyModel* proxy_;
+  QString set_filter_;
   QLineEdit* filter_;
   QTableView* table_;
   int current_ = -1;

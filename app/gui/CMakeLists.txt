@@ -6,11 +6,20 @@ hominglab_add_library(hl_gui_app
   SOURCES
     command_line.cpp
     dataset_drop.cpp
+    help_dialog.cpp
+    job_runner.cpp
     load_jobs.cpp
     main_window.cpp
+    main_window_menus.cpp
+    main_window_panels.cpp
+    playback_dialog.cpp
     recent_datasets.cpp
+    saved_run.cpp
     screenshot.cpp
-  DEPS hl_widgets hl_dataset Qt6::Widgets Qt6::Concurrent)
+    workbench.cpp
+    workbench_jobs.cpp
+  DEPS hl_widgets hl_view3d hl_dataset hl_features hl_homing hl_eval hl_playback hl_sim Qt6::Widgets Qt6::Concurrent
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 set_target_properties(hl_gui_app PROPERTIES AUTOMOC ON)
 
 add_executable(hominglab main.cpp ${HOMINGLAB_SOURCE_ROOT}/resources/hominglab.qrc)

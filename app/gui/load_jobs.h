@@ -3,7 +3,7 @@
 // is a plain function that never throws (failures come back as a message naming the file,
 // line and field) and touches no widget, so it can run on any thread.
 //
-//   hl::gui::runInBackground(this, [p] { return hl::gui::loadDatasetJob(p); },
+//   hl::gui::runInBackground(this, &pool, [p] { return hl::gui::loadDatasetJob(p); },
 //                            [this](hl::gui::DatasetJobResult r) { ... });   // on the GUI thread
 
 #include <memory>
@@ -13,6 +13,7 @@
 
 #include <QFutureWatcher>
 #include <QObject>
+#include <QThreadPool>
 #include <QString>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -38,17 +39,18 @@ struct ViewsJobResult {
 DatasetJobResult loadDatasetJob(const QString& path, const LoadOptions& options = {});
 ViewsJobResult loadViewsJob(std::shared_ptr<const Dataset> dataset, int snapshot);
 
-// Runs `work` on Qt's thread pool and then `done(result)` on `context`'s thread. If `context`
-// is destroyed first, `done` is never called (the work still finishes, harmlessly).
+// Runs `work` on `pool` and then `done(result)` on `context`'s thread. If `context` is
+// destroyed first, `done` is never called (the work still finishes, harmlessly). Not Qt's
+// global pool: the raster paint engine uses it while painting (see job_runner.h).
 template <typename Work, typename Done>
-void runInBackground(QObject* context, Work work, Done done) {
+void runInBackground(QObject* context, QThreadPool* pool, Work work, Done done) {
   using Result = std::invoke_result_t<Work>;
   auto* watcher = new QFutureWatcher<Result>(context);
   QObject::connect(watcher, &QFutureWatcherBase::finished, context, [watcher, done = std::move(done)]() mutable {
     done(watcher->result());
     watcher->deleteLater();
   });
-  watcher->setFuture(QtConcurrent::run(std::move(work)));
+  watcher->setFuture(QtConcurrent::run(pool, std::move(work)));
 }
 
 }  // namespace hl::gui

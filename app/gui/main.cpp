@@ -1,5 +1,6 @@
 // hominglab: the Qt6 workbench. All logic lives in hl_gui_app (testable); this only wires it.
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QIcon>
 #include <QImageReader>
 #include <QSettings>
@@ -10,6 +11,7 @@
 #include "hominglab/version.h"
 #include "main_window.h"
 #include "screenshot.h"
+#include "widgets/view3d.h"
 
 namespace {
 
@@ -22,6 +24,8 @@ QIcon appIcon() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  QElapsedTimer since_start;
+  since_start.start();
   // Arguments are parsed before QApplication exists, so --help works without a display.
   QStringList args;
   for (int i = 0; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
@@ -35,6 +39,8 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  // The 3D view's OpenGL 3.2 core surface must be the default before QApplication exists.
+  hl::View3D::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("HomingLab");
   QApplication::setApplicationName("HomingLab");
@@ -55,7 +61,7 @@ int main(int argc, char** argv) {
   }
 
   hl::gui::MainWindow window(options);
-  if (screenshot) new hl::gui::ScreenshotOnReady(&window, cl.screenshot, !cl.dataset.isEmpty());
+  if (screenshot) new hl::gui::ScreenshotOnReady(&window, cl.screenshot, !cl.dataset.isEmpty(), since_start);
   window.show();
   if (!cl.dataset.isEmpty()) window.openDataset(cl.dataset, cl.select, cl.load);
   return QApplication::exec();

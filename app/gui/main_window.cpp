@@ -16,13 +16,22 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTableView>
+#include <QToolButton>
 
 #include "dataset_drop.h"
 #include "hominglab/version.h"
 #include "load_jobs.h"
+#include "widgets/correspondence_view.h"
+#include "widgets/dataset_panel.h"
+#include "widgets/map_view.h"
+#include "widgets/options_panel.h"
+#include "widgets/playback_controls.h"
+#include "widgets/results_table.h"
 #include "widgets/sensor_panel.h"
 #include "widgets/snapshot_list.h"
 #include "widgets/snapshot_view.h"
+#include "widgets/view3d.h"
+#include "workbench.h"
 
 namespace hl::gui {
 
@@ -40,6 +49,17 @@ QString countText(size_t n, const char* noun) {
   return QString("%1 %2%3").arg(n).arg(QString::fromLatin1(noun), n == 1 ? "" : "s");
 }
 
+// "" = the default cache file; "-" = no cache.
+QString cachePath(const QString& option) {
+  if (option == "-") return {};
+  if (!option.isEmpty()) return option;
+  try {
+    return QString::fromStdString(FeatureCache::defaultPath());
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
 QString welcomeText() {
   return QObject::tr("Open a dataset folder with File > Open Dataset… (Ctrl+O),\nor drop a folder onto this window.");
 }
@@ -52,26 +72,41 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
       own_settings_(options_.settings ? nullptr : std::make_unique<QSettings>()),
       settings_(options_.settings ? options_.settings : own_settings_.get()),
       recent_(settings_),
-      list_(new SnapshotList),
+      dataset_panel_(new DatasetPanel),
       view_(new SnapshotView),
       sensors_(new SensorPanel),
+      matches_(new CorrespondenceView),
+      results_(new ResultsTable),
+      map_(new MapView),
+      view3d_(new View3D),
+      options_panel_(new OptionsPanel),
+      playback_controls_(new PlaybackControls),
+      workbench_(new Workbench([this] { return validOptions(); }, cachePath(options_.cache_path), this)),
+      cancel_(new QToolButton),
       status_info_(new QLabel),
       busy_(new QProgressBar) {
   setAcceptDrops(true);
-  setCentralWidget(view_);
+  setCentralWidget(matches_);
   view_->showMessage(welcomeText());
+  matches_->showMessage(welcomeText());
+  options_panel_->restore(*settings_);
   buildDocks();
   buildMenus();
 
-  busy_->setRange(0, 0);  // indeterminate: loaders report no progress yet
-  busy_->setMaximumWidth(120);
+  busy_->setRange(0, 0);  // indeterminate until a job reports a fraction
+  busy_->setMaximumWidth(160);
   busy_->setVisible(false);
+  cancel_->setText(tr("Cancel"));
+  cancel_->setToolTip(tr("Stop the running computations (Esc)"));
+  cancel_->setVisible(false);
   statusBar()->addPermanentWidget(status_info_);
   statusBar()->addPermanentWidget(busy_);
+  statusBar()->addPermanentWidget(cancel_);
 
-  connect(list_, &SnapshotList::currentSnapshotChanged, this, &MainWindow::snapshotChanged);
+  connect(dataset_panel_, &DatasetPanel::snapshotSelected, this, &MainWindow::snapshotChanged);
+  connectWorkbench();
 
-  resize(1280, 800);
+  resize(1440, 900);
   if (options_.restore_layout) {
     restoreGeometry(settings_->value(kGeometryKey).toByteArray());
     restoreState(settings_->value(kStateKey).toByteArray());
@@ -79,55 +114,17 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   updateTitleAndStatus();
 }
 
-MainWindow::~MainWindow() = default;
-
-void MainWindow::buildDocks() {
-  auto* list_dock = new QDockWidget(tr("Snapshots"), this);
-  list_dock->setObjectName("snapshotsDock");
-  list_dock->setWidget(list_);
-  addDockWidget(Qt::LeftDockWidgetArea, list_dock);
-
-  // The sensor panel is tall (16 sonar rows): it scrolls rather than forcing the window height.
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(sensors_);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* sensor_dock = new QDockWidget(tr("Sensors"), this);
-  sensor_dock->setObjectName("sensorsDock");
-  sensor_dock->setWidget(scroll);
-  addDockWidget(Qt::RightDockWidgetArea, sensor_dock);
-  resizeDocks({list_dock, sensor_dock}, {340, 260}, Qt::Horizontal);
+MainWindow::~MainWindow() {
+  workbench_->jobs().cancelAll();
+  load_pool_.waitForDone();  // loads cannot be cancelled; they only read files
 }
 
-void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open Dataset…"), this, &MainWindow::chooseDataset);
-  open->setShortcut(QKeySequence::Open);
-  recent_menu_ = file->addMenu(tr("Open &Recent"));
-  connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
-  rebuildRecentMenu();
-  QAction* reload = file->addAction(tr("Re&load"), this, [this] {
-    if (!dataset_) return;
-    const int cur = list_->currentSnapshot();
-    openDataset(dataset_path_,
-                cur >= 0 ? QString::fromStdString(dataset_->snapshots[static_cast<size_t>(cur)].id) : QString());
-  });
-  reload->setShortcut(QKeySequence::Refresh);
-  QAction* close = file->addAction(tr("&Close Dataset"), this, &MainWindow::closeDataset);
-  close->setShortcut(QKeySequence::Close);
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
+SnapshotList* MainWindow::snapshotList() const { return dataset_panel_->list(); }
 
-  view_menu_ = menuBar()->addMenu(tr("&View"));
-  for (auto* dock : findChildren<QDockWidget*>()) view_menu_->addAction(dock->toggleViewAction());
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About HomingLab"), this, [this] {
-    QMessageBox::about(
-        this, tr("About HomingLab"),
-        tr("<b>HomingLab %1</b><p>A workbench for dataset-driven visual homing of mobile robots.</p>").arg(kVersion));
-  });
+PlaybackOptions MainWindow::validOptions() {
+  // While a field is being edited into an invalid value, work goes on with the last valid set.
+  if (options_panel_->validationError().isEmpty()) last_valid_options_ = options_panel_->options();
+  return last_valid_options_;
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -164,9 +161,9 @@ void MainWindow::openDataset(const QString& path, const QString& select_id, cons
   busy_->setVisible(true);
   statusBar()->showMessage(tr("Opening %1…").arg(path));
   runInBackground(
-      this, [path, options] { return loadDatasetJob(path, options); },
+      this, &load_pool_, [path, options] { return loadDatasetJob(path, options); },
       [this, request, select_id](const DatasetJobResult& r) {
-        busy_->setVisible(--loading_dataset_ > 0);
+        busy_->setVisible(--loading_dataset_ > 0 || workbench_->jobs().busy());
         if (request == dataset_request_) datasetLoaded(r, select_id);  // else a newer open superseded it
       });
 }
@@ -181,7 +178,9 @@ void MainWindow::datasetLoaded(const DatasetJobResult& r, const QString& select_
   dataset_path_ = QFileInfo(r.path).absoluteFilePath();
   recent_.add(dataset_path_);
   rebuildRecentMenu();
-  list_->setDataset(dataset_);
+  dataset_panel_->setDataset(dataset_);
+  workbench_->setDataset(dataset_);
+  clearPanels();
   sensors_->clear();
   updateTitleAndStatus();
   emit datasetOpened(dataset_path_);
@@ -190,17 +189,22 @@ void MainWindow::datasetLoaded(const DatasetJobResult& r, const QString& select_
     view_->showMessage(tr("This dataset has no snapshots."));
     return;
   }
-  if (!select_id.isEmpty() && !list_->selectId(select_id))
+  SnapshotList* list = snapshotList();
+  if (!select_id.isEmpty() && !list->selectId(select_id))
     reportError(tr("Unknown snapshot"), tr("%1: no snapshot with id '%2'").arg(dataset_path_, select_id));
-  if (list_->currentSnapshot() < 0) list_->selectSnapshot(0);
-  list_->table()->setFocus();  // arrow keys step through the snapshots
+  if (list->currentSnapshot() < 0) list->selectSnapshot(0);
+  list->table()->setFocus();  // arrow keys step through the snapshots
+  chooseDefaultPair();
 }
 
 void MainWindow::closeDataset() {
   ++dataset_request_;  // results of loads still running are dropped
   dataset_.reset();
   dataset_path_.clear();
-  list_->setDataset(nullptr);
+  dataset_panel_->setDataset(nullptr);
+  workbench_->setDataset(nullptr);
+  clearPanels();
+  matches_->showMessage(welcomeText());
   sensors_->clear();
   view_->showMessage(welcomeText());
   updateTitleAndStatus();
@@ -222,7 +226,7 @@ void MainWindow::requestViews(int index) {
   if (views_in_flight_) return;  // viewsLoaded() starts the newest wish when the running one ends
   views_in_flight_ = true;
   runInBackground(
-      this, [ds = dataset_, index] { return loadViewsJob(ds, index); },
+      this, &load_pool_, [ds = dataset_, index] { return loadViewsJob(ds, index); },
       [this](const ViewsJobResult& r) { viewsLoaded(r); });
 }
 
@@ -286,6 +290,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  workbench_->jobs().cancelAll();
+  options_panel_->save(*settings_);
   if (options_.restore_layout) {
     settings_->setValue(kGeometryKey, saveGeometry());
     settings_->setValue(kStateKey, saveState());

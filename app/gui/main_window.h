@@ -1,9 +1,12 @@
 #pragma once
-// The workbench window: snapshot list (left), the selected snapshot's images and depth
-// (centre), its sensor values (right). Datasets open from File > Open, File > Open Recent,
-// drag and drop of a folder, or openDataset(). Loading and decoding run on worker threads;
-// widgets are only touched here, on the GUI thread. Every failure goes to the error sink
-// (a modal dialog unless one is injected) and never ends the program.
+// The workbench window: the correspondence view in the centre; docks for the dataset (list
+// and map, home and current choice), options, the selected snapshot's images and sensors,
+// the map, the 3D view, the results table and the playback controls. Datasets open from
+// File > Open, File > Open Recent, drag and drop of a folder, or openDataset(). All work runs
+// on worker threads (Workbench, JobRunner); widgets are only touched here, on the GUI thread.
+// Every failure goes to the error sink (a modal dialog unless one is injected) and never
+// ends the program. The docks' wiring is in main_window_panels.cpp, menus and exports in
+// main_window_menus.cpp.
 //
 //   hl::gui::MainWindow w;
 //   w.show();
@@ -14,26 +17,39 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <QThreadPool>
 
 #include "dataset/dataset.h"
 #include "dataset/import_options.h"
+#include "playback/playback.h"
 #include "recent_datasets.h"
 
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
 class QSettings;
+class QToolButton;
 
 namespace hl {
+class CorrespondenceView;
+class DatasetPanel;
+class MapView;
+class OptionsPanel;
+class PlaybackControls;
+class ResultsTable;
 class SensorPanel;
 class SnapshotList;
 class SnapshotView;
+class View3D;
 }  // namespace hl
 
 namespace hl::gui {
 
 struct DatasetJobResult;
 struct ViewsJobResult;
+struct PairJob;
+struct PlaybackJob;
 
 // Receives every error the window reports: a title and a message naming file, line, field.
 using ErrorSink = std::function<void(const QString& title, const QString& message)>;
@@ -42,7 +58,10 @@ struct MainWindowOptions {
   ErrorSink error_sink;           // default: QMessageBox::critical over the window
   QSettings* settings = nullptr;  // recent datasets and layout; default: the application's QSettings
   bool restore_layout = true;     // window geometry and docks from the settings, saved on close
+  QString cache_path;             // feature cache file; default FeatureCache::defaultPath(), "-" = none
 };
+
+class Workbench;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -61,7 +80,24 @@ class MainWindow : public QMainWindow {
   const QString& datasetPath() const { return dataset_path_; }
   bool isLoading() const { return loading_dataset_ > 0; }
 
-  SnapshotList* snapshotList() const { return list_; }
+  SnapshotList* snapshotList() const;
+  DatasetPanel* datasetPanel() const { return dataset_panel_; }
+  CorrespondenceView* correspondenceView() const { return matches_; }
+  ResultsTable* resultsTable() const { return results_; }
+  MapView* mapView() const { return map_; }
+  View3D* view3d() const { return view3d_; }
+  OptionsPanel* optionsPanel() const { return options_panel_; }
+  PlaybackControls* playbackControls() const { return playback_controls_; }
+  Workbench* workbench() const { return workbench_; }
+  // The method whose flags colour the correspondence lines (the results table's selection).
+  const QString& flagMethod() const { return flag_method_; }
+  // Export a view to PNG, SVG or PDF (by suffix); false and an error report on failure.
+  bool exportCorrespondences(const QString& path);
+  bool exportMap(const QString& path);
+  bool export3d(const QString& path);
+  bool exportResults(const QString& path);
+  void computeField(const QString& method);
+  void showHelp();
   SnapshotView* snapshotView() const { return view_; }
   SensorPanel* sensorPanel() const { return sensors_; }
   RecentDatasets& recentDatasets() { return recent_; }
@@ -74,6 +110,8 @@ class MainWindow : public QMainWindow {
   void snapshotShown(int index);
   // Emitted with every message that goes to the error sink.
   void errorReported(const QString& message);
+  // The results table, the map's vectors and the line colours show the current pair's results.
+  void resultsShown();
 
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -82,7 +120,23 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void buildFileMenu();
+  void buildRunMenu();
   void buildDocks();
+  QDockWidget* addDock(QWidget* widget, const QString& title, const char* name, Qt::DockWidgetArea area);
+  void connectWorkbench();
+  void clearPanels();
+  void chooseDefaultPair();
+  void showPair(const PairJob& pair);
+  void showResults();
+  void showVectors();
+  void showPlayback(const PlaybackJob& job);
+  void startPlaybackDialog();
+  void chooseRunToOpen();
+  void chooseRunToSave();
+  void exportDialog(const QString& what, const std::function<bool(const QString&)>& save, bool csv);
+  void jobProgress(const QString& title, double fraction, const QString& what);
+  PlaybackOptions validOptions();
   void chooseDataset();
   void rebuildRecentMenu();
   void datasetLoaded(const DatasetJobResult& result, const QString& select_id);
@@ -97,14 +151,25 @@ class MainWindow : public QMainWindow {
   QSettings* settings_;
   RecentDatasets recent_;
 
-  SnapshotList* list_;
+  DatasetPanel* dataset_panel_;
   SnapshotView* view_;
   SensorPanel* sensors_;
+  CorrespondenceView* matches_;
+  ResultsTable* results_;
+  MapView* map_;
+  View3D* view3d_;
+  OptionsPanel* options_panel_;
+  PlaybackControls* playback_controls_;
+  Workbench* workbench_;
+  QString flag_method_;
+  PlaybackOptions last_valid_options_;
+  QToolButton* cancel_;
   QMenu* recent_menu_ = nullptr;
   QMenu* view_menu_ = nullptr;
   QLabel* status_info_;
   QProgressBar* busy_;
 
+  QThreadPool load_pool_;  // dataset loads and snapshot decoding
   std::shared_ptr<const Dataset> dataset_;
   QString dataset_path_;
   int dataset_request_ = 0;  // newest openDataset() call; older results are dropped

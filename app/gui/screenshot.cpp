@@ -18,15 +18,29 @@ void quitLater(int code) {
 }
 }  // namespace
 
-ScreenshotOnReady::ScreenshotOnReady(MainWindow* window, QString file, bool expect_dataset, int timeout_ms)
-    : QObject(window), window_(window), file_(std::move(file)) {
+ScreenshotOnReady::ScreenshotOnReady(MainWindow* window, QString file, bool expect_dataset, QElapsedTimer since,
+                                     int timeout_ms)
+    : QObject(window), window_(window), file_(std::move(file)), since_(since) {
   if (!expect_dataset) {
     shootSoon();
     return;
   }
-  connect(window, &MainWindow::snapshotShown, this, &ScreenshotOnReady::shootSoon);
+  connect(window, &MainWindow::snapshotShown, this, [this] {
+    if (!shown_ && since_.isValid())
+      std::fprintf(stderr, "hominglab: first snapshot on screen after %lld ms\n", since_.elapsed());
+    shown_ = true;
+    readyIf();
+  });
+  connect(window, &MainWindow::resultsShown, this, [this] {
+    if (!results_ && since_.isValid())
+      std::fprintf(stderr, "hominglab: matches and homing vectors on screen after %lld ms\n", since_.elapsed());
+    results_ = true;
+    readyIf();
+  });
   connect(window, &MainWindow::datasetOpened, this, [this] {
-    if (window_->dataset() && window_->dataset()->snapshots.empty()) shootSoon();
+    const Dataset* ds = window_->dataset();
+    if (ds && ds->snapshots.empty()) shootSoon();
+    if (ds && ds->snapshots.size() < 2) results_ = true;  // no pair to match
   });
   QTimer::singleShot(timeout_ms, this, [this, timeout_ms] {
     if (done_) return;
@@ -38,6 +52,10 @@ ScreenshotOnReady::ScreenshotOnReady(MainWindow* window, QString file, bool expe
 void ScreenshotOnReady::failOnError(const QString& title, const QString& message) {
   std::fprintf(stderr, "hominglab: %s: %s\n", qPrintable(title), qPrintable(message));
   quitLater(kError);
+}
+
+void ScreenshotOnReady::readyIf() {
+  if (shown_ && results_) shootSoon();
 }
 
 void ScreenshotOnReady::shootSoon() {

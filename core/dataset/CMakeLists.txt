@@ -28,6 +28,7 @@ hominglab_add_library(hl_dataset
     native_yaml.cpp
     safe_path.cpp
     view.cpp
+    view_cloud.cpp
     view_spec.cpp
     yaml_util.cpp
   DEPS hl_geometry hl_jobs opencv_core opencv_imgproc opencv_imgcodecs

@@ -22,6 +22,7 @@ hominglab_add_library(hl_eval
     number_format.cpp
     omni_structure_experiment.cpp
     playback_output.cpp
+    playback_read.cpp
     plots.cpp
     rhsv_experiments.cpp
     statistics.cpp

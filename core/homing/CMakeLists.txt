@@ -18,6 +18,7 @@ hominglab_add_library(hl_homing
     local_map_ekf.cpp
     predsearch.cpp
     preset.cpp
+    preset_fields.cpp
     registry.cpp
     rhsv.cpp
     rigid.cpp

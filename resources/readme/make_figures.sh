@@ -12,8 +12,16 @@ trap 'rm -rf "$tmp"' EXIT
   --out "$tmp/fig" --quiet
 cp "$tmp/fig/view_strip.png" "$here/strip-5x320x240.png"
 cp "$tmp/fig/view_pano.png" "$here/panorama-720x150.png"
-xvfb-run -a -s "-screen 0 1400x900x24" "$build/app/gui/hominglab" "$root/datasets/lab-stereo" \
+xvfb-run -a -s "-screen 0 1600x1000x24" "$build/app/gui/hominglab" "$root/datasets/lab-stereo" \
   --select home-rolled --screenshot "$here/gui.png"
+# One screenshot per panel, as the workbench test saves them (3D view: the xvfb test).
+HOMINGLAB_SOURCE_ROOT=$root HOMINGLAB_SCREENSHOT_DIR=$tmp/panels QT_QPA_PLATFORM=offscreen \
+  "$build/tests/widgets/gui_workbench_test" --gtest_filter='*LabStereo*:*FieldDraws*:*PlaybackSteps*' >/dev/null
+HOMINGLAB_SOURCE_ROOT=$root HOMINGLAB_SCREENSHOT_DIR=$tmp/panels xvfb-run -a -s "-screen 0 1280x1024x24" \
+  "$build/tests/widgets/widgets_view3d_test" >/dev/null
+for panel in correspondences results dataset options map-field map-playback playback view3d; do
+  cp "$tmp/panels/$panel.png" "$here/gui-$panel.png"
+done
 "$build/app/cli/hominglab-cli" match "$root/datasets/lab-stereo" --home home-rolled --current g_0_0 --no-cache \
   --draw "$here/matches-lab.png" >/dev/null
 "$build/app/cli/hominglab-cli" field "$root/datasets/room-panorama" --home g_0_0 --method alv --no-cache --quiet \

@@ -1,7 +1,7 @@
 # Evaluation tests (owned by core/eval's author).
 hominglab_add_test(eval_test
-  SOURCES statistics_test.cpp vector_field_test.cpp bon_simulation_test.cpp output_test.cpp
-  DEPS hl_eval hl_homing
+  SOURCES statistics_test.cpp vector_field_test.cpp bon_simulation_test.cpp output_test.cpp playback_read_test.cpp
+  DEPS hl_eval hl_homing nlohmann_json::nlohmann_json
   LABELS eval)
 
 # Seed 002's findings over many simulations, and thread-count independence.

@@ -15,6 +15,43 @@ hominglab_add_test(widgets_test
   LABELS gui
   ENV QT_QPA_PLATFORM=offscreen)
 
+# Match inspection: the correspondence view and the results table.
+hominglab_add_test(widgets_matches_test
+  SOURCES qt_environment.cpp sample_dataset.cpp correspondence_view_test.cpp results_table_test.cpp
+  DEPS hl_widgets hl_dataset hl_features hl_homing Qt6::Test
+  LABELS gui
+  ENV QT_QPA_PLATFORM=offscreen)
+
+# The map view: positions, vectors, fields, trajectories, exports.
+hominglab_add_test(widgets_map_test
+  SOURCES qt_environment.cpp sample_dataset.cpp map_view_test.cpp
+  DEPS hl_widgets hl_dataset hl_eval hl_playback Qt6::Test
+  LABELS gui
+  ENV QT_QPA_PLATFORM=offscreen)
+
+# The options editor and the playback controls.
+hominglab_add_test(widgets_options_test
+  SOURCES qt_environment.cpp options_panel_test.cpp playback_controls_test.cpp
+  DEPS hl_widgets hl_homing hl_playback Qt6::Test
+  LABELS gui
+  ENV QT_QPA_PLATFORM=offscreen)
+
+# The VTK 3D view needs an OpenGL context: a virtual X display with Mesa's llvmpipe.
+hominglab_add_test(widgets_view3d_test
+  SOURCES view3d_test.cpp sample_dataset.cpp
+  DEPS hl_view3d hl_widgets hl_dataset hl_features Qt6::Test
+  LABELS gui
+  ENV HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots
+  XVFB)
+
+# The workbench end to end through the real main window (panel screenshots in screenshots/).
+hominglab_add_test(gui_workbench_test
+  SOURCES qt_environment.cpp workbench_test.cpp
+  DEPS hl_gui_app hl_widgets hl_dataset hl_features hl_eval hl_homing Qt6::Test
+  LABELS gui
+  ENV QT_QPA_PLATFORM=offscreen HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots
+  TIMEOUT 900)
+
 # The executable end to end (its own process, so it runs the real main()).
 if(TARGET hominglab-cli)
   add_test(NAME gui_screenshot_smoke

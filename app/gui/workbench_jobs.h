@@ -1,0 +1,87 @@
+#pragma once
+// The workbench's computations as plain functions over core values: each runs on a worker
+// thread (JobRunner), touches no widget, and throws with a message naming the file or field
+// on bad input (the runner turns that into an error dialog).
+//
+//   PairJob p = matchPairJob(ds, home, current, features, cache.get(), ctx);
+//   auto rows = methodsJob(*p.input, hl::methodNames(), homing, p.truth);
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dataset/dataset.h"
+#include "eval/grid_field.h"
+#include "features/feature_cache.h"
+#include "features/pair_matching.h"
+#include "geometry/pose.h"
+#include "homing/comparison.h"
+#include "homing/homing_input.h"
+#include "jobs/progress.h"
+#include "playback/environment.h"
+#include "playback/playback.h"
+
+namespace hl::gui {
+
+// Two views matched, ready for the methods.
+struct PairJob {
+  std::shared_ptr<const PairMatches> pair;
+  std::shared_ptr<const HomingInput> input;
+  Snapshot home_snapshot, current_snapshot;  // copies (a playback step's: its pose and IMU)
+  std::optional<HomingTruth> truth;     // both snapshots have ground truth
+  std::optional<double> current_heading;  // rad, world: to draw robot-frame vectors on the map
+  int home = -1, current = -1;          // snapshot indices; -1 for a playback step's rendered view
+  int step = -1;                        // playback step, or -1
+};
+
+// Loads the chosen view of both snapshots, extracts (through the cache, may be null) and matches.
+PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int current, const FeatureOptions& options,
+                     FeatureCache* cache, const JobContext& ctx);
+
+// Every method named on one input (core runMethods).
+// Checks for cancellation between methods.
+std::vector<MethodResult> methodsJob(const HomingInput& input, const std::vector<std::string>& methods,
+                                     const HomingOptions& options, const std::optional<HomingTruth>& truth,
+                                     const JobContext& ctx = {});
+
+// One home's vector field for one method over the grid (core computeGridField).
+std::vector<FieldRow> fieldJob(const std::shared_ptr<const Dataset>& ds, const std::string& home,
+                               const std::string& method, const PlaybackOptions& options, FeatureCache* cache,
+                               const JobContext& ctx);
+
+// Where a GUI playback runs and from where to where.
+// A world's view spec by kind ("strip", "pano", "rgbd") and size "WxH" ("" = the CLI's small default).
+ViewSpec worldViewSpec(const std::string& kind, const std::string& size = {});
+// Seeds the home's sensor noise apart from the run's stream, as `hominglab-cli playback` does.
+inline constexpr unsigned long long kHomeNoiseStream = 0x686f6d65;  // "home"
+
+struct PlaybackRequest {
+  std::string world;       // a synthetic world (lab, clutter, field, room-grid); "" = the open dataset
+  unsigned long long world_seed = 1;
+  std::string view = "strip";  // world: strip, pano or rgbd
+  Pose home, start;            // world: poses; dataset: start only (home is home_id's ground truth)
+  std::string home_id;         // dataset: the home snapshot
+  PlaybackOptions options;
+};
+
+struct PlaybackJob {
+  std::shared_ptr<const PlaybackRun> run;
+  // Declared before the environment so it outlives it: a GridEnvironment holds a reference.
+  std::shared_ptr<const Dataset> dataset;          // the dataset the environment reads (grid runs)
+  std::shared_ptr<const Environment> environment;  // for step views (world runs re-render)
+  std::shared_ptr<const Observation> home;         // the home observation the run matched against
+  std::vector<MapSegment> map;
+  SonarConfig sonar;
+  std::string options_json;  // what made the run (run.json's "options"), so a saved run can be rebuilt
+};
+
+PlaybackJob playbackJob(const PlaybackRequest& request, const std::shared_ptr<const Dataset>& ds,
+                        FeatureCache* cache, const JobContext& ctx);
+
+// The current view of one step of a playback run matched against its home again, so the
+// correspondence view and the results follow the playback cursor.
+PairJob playbackStepJob(const PlaybackJob& playback, int step, const FeatureOptions& options, FeatureCache* cache,
+                        const JobContext& ctx);
+
+}  // namespace hl::gui

@@ -1,0 +1,285 @@
+// The workbench end to end, through the real main window: open the bundled samples and the
+// shared recordings, match, compare every method, compute a field, play back a run, export.
+// Screenshots of every panel go to $HOMINGLAB_SCREENSHOT_DIR (the build's screenshots/).
+#include <gtest/gtest.h>
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+
+#include "dataset/load.h"
+#include "eval/grid_field.h"
+#include "features/pair_matching.h"
+#include "help_dialog.h"
+#include "homing/registry.h"
+#include "main_window.h"
+#include "testing.h"
+#include "widgets/correspondence_view.h"
+#include "widgets/dataset_panel.h"
+#include "widgets/map_view.h"
+#include "widgets/options_panel.h"
+#include "widgets/playback_controls.h"
+#include "widgets/results_table.h"
+#include "workbench.h"
+
+namespace hl::gui {
+namespace {
+
+constexpr int kWaitMs = 120000;  // generous: CI machines are shared, and SIFT on a strip takes a while
+
+QString q(const std::filesystem::path& p) { return QString::fromStdString(p.string()); }
+
+std::filesystem::path sourceRoot() {
+  const char* root = std::getenv("HOMINGLAB_SOURCE_ROOT");
+  return root ? std::filesystem::path(root) : std::filesystem::current_path();
+}
+
+struct WorkbenchFixture : ::testing::Test {
+  test::TempDir tmp;
+  QSettings settings{q(tmp.path() / "settings.ini"), QSettings::IniFormat};
+  QStringList errors;
+  std::unique_ptr<MainWindow> window;
+
+  void SetUp() override {
+    MainWindowOptions o;
+    o.settings = &settings;
+    o.restore_layout = false;
+    o.cache_path = q(tmp.path() / "features.sqlite");
+    o.error_sink = [this](const QString&, const QString& message) { errors << message; };
+    window = std::make_unique<MainWindow>(o);
+    window->resize(1500, 950);
+    window->show();
+  }
+
+  // Opens a dataset and waits until the default pair's results are on screen.
+  ::testing::AssertionResult openAndCompare(const std::filesystem::path& dir, const LoadOptions& load = {}) {
+    QSignalSpy results(window.get(), &MainWindow::resultsShown);
+    window->openDataset(q(dir), {}, load);
+    if (!results.wait(kWaitMs))
+      return ::testing::AssertionFailure() << dir << ": no results; errors: " << errors.join("; ").toStdString();
+    return ::testing::AssertionSuccess();
+  }
+
+  // The core's own matching of the pair the window shows, with the same options.
+  size_t coreMatchCount() const {
+    const Dataset& ds = *window->dataset();
+    const Workbench* wb = window->workbench();
+    const PairMatches p =
+        matchSnapshots(ds, ds.snapshots[static_cast<size_t>(wb->home())], ds.snapshots[static_cast<size_t>(wb->current())],
+                       window->optionsPanel()->featureOptions(), nullptr);
+    return p.correspondences.size();
+  }
+
+  void checkPairShown(const std::string& what) {
+    SCOPED_TRACE(what);
+    EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+    const size_t n = coreMatchCount();
+    EXPECT_GT(n, 0u);
+    EXPECT_EQ(static_cast<size_t>(window->correspondenceView()->lineCount()), n);
+    EXPECT_EQ(window->resultsTable()->rowCount(), static_cast<int>(methodNames().size()));
+  }
+
+  // A screenshot of one panel (its dock, or the central view) for the README and CI artefacts.
+  void savePanel(QWidget* w, const QString& name) {
+    const QString dir = qEnvironmentVariable("HOMINGLAB_SCREENSHOT_DIR", q(tmp.path()));
+    std::filesystem::create_directories(dir.toStdString());
+    QWidget* dock = w;
+    while (dock && !qobject_cast<QDockWidget*>(dock)) dock = dock->parentWidget();
+    if (dock) dock->raise();
+    QCoreApplication::processEvents();
+    const QPixmap shot = (dock ? dock : w)->grab();
+    EXPECT_FALSE(shot.isNull()) << name.toStdString();
+    EXPECT_TRUE(shot.save(dir + "/" + name + ".png")) << (dir + "/" + name).toStdString();
+  }
+};
+
+TEST_F(WorkbenchFixture, LabStereoShowsEveryMatchAndEveryMethod) {
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
+  checkPairShown("lab-stereo");
+  // The pair shown is the dataset's home and first current snapshot, both with ground truth:
+  // every method that succeeds has an error against it.
+  const auto& rows = window->resultsTable()->results();
+  int with_errors = 0;
+  for (const auto& r : rows) with_errors += r.errors ? 1 : 0;
+  EXPECT_GT(with_errors, 0);
+  // Picking another current snapshot recomputes.
+  QSignalSpy again(window.get(), &MainWindow::resultsShown);
+  const int next = (window->workbench()->current() + 1) % static_cast<int>(window->dataset()->snapshots.size());
+  emit window->datasetPanel()->currentChosen(next);
+  ASSERT_TRUE(again.wait(kWaitMs));
+  EXPECT_EQ(window->workbench()->current(), next);
+  EXPECT_EQ(static_cast<size_t>(window->correspondenceView()->lineCount()), coreMatchCount());
+  // A chosen subset of methods: one row each, in the order given.
+  window->workbench()->setMethods({"rhsv", "alv"});
+  ASSERT_TRUE(again.wait(kWaitMs));
+  ASSERT_EQ(window->resultsTable()->rowCount(), 2);
+  EXPECT_EQ(window->resultsTable()->results()[1].method, "alv");
+  window->workbench()->setMethods({});
+  ASSERT_TRUE(again.wait(kWaitMs));
+  EXPECT_EQ(window->resultsTable()->rowCount(), static_cast<int>(methodNames().size()));
+
+  savePanel(window->correspondenceView(), "correspondences");
+  savePanel(window->resultsTable(), "results");
+  savePanel(window->datasetPanel(), "dataset");
+  savePanel(window->optionsPanel(), "options");
+  savePanel(window.get(), "workbench");
+}
+
+TEST_F(WorkbenchFixture, OpensEveryBundledSampleAndSharedRecording) {
+  for (const char* name : {"lab-stereo", "room-panorama"}) {
+    ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / name));
+    checkPairShown(name);
+  }
+  for (const char* name : {"bob-example_grid", "bob-example_route", "rgbd-office-5"}) {
+    HL_REQUIRE_SHARED(dir, name);
+    ASSERT_TRUE(openAndCompare(dir));
+    checkPairShown(name);
+  }
+  // A single stereo pair: one snapshot, so no pair to match; it opens without error.
+  HL_REQUIRE_SHARED(kitti_dir, "kitti-stereo-pair");
+  LoadOptions kitti;
+  kitti.intrinsics = LoadIntrinsics{718.856, 718.856, 607.1928, 185.2157};
+  kitti.baseline_m = 0.573;
+  QSignalSpy shown(window.get(), &MainWindow::snapshotShown);
+  window->openDataset(q(kitti_dir), {}, kitti);
+  ASSERT_TRUE(shown.wait(kWaitMs)) << errors.join("; ").toStdString();
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+}
+
+TEST_F(WorkbenchFixture, FieldDrawsOneArrowPerCellWithoutStallingTheGuiThread) {
+  const auto dir = sourceRoot() / "datasets" / "room-panorama";
+  ASSERT_TRUE(openAndCompare(dir));
+  const Dataset& ds = *window->dataset();
+  const int home = static_cast<int>(ds.find("g_4_8") - ds.snapshots.data());
+  emit window->datasetPanel()->homeChosen(home);
+
+  // Event-loop latency probe: a 10 ms timer whose longest gap is measured while the field runs.
+  QElapsedTimer clock;
+  qint64 last = 0, worst = 0;
+  QTimer probe;
+  probe.setInterval(10);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    worst = std::max(worst, now - last);
+    last = now;
+  });
+  QSignalSpy field(window->workbench(), &Workbench::fieldReady);
+  clock.start();
+  probe.start();
+  window->computeField("alv");
+  ASSERT_TRUE(field.wait(kWaitMs)) << errors.join("; ").toStdString();
+  probe.stop();
+  EXPECT_LT(worst, 100) << "the GUI thread stalled for " << worst << " ms";
+
+  const size_t cells = gridFieldCurrents(ds, "g_4_8").size();
+  int with_direction = 0;
+  for (const auto& r : window->workbench()->field()) with_direction += r.direction ? 1 : 0;
+  EXPECT_EQ(window->workbench()->field().size(), cells);
+  EXPECT_EQ(window->mapView()->fieldArrowCount(), with_direction);
+  EXPECT_GT(with_direction, static_cast<int>(cells) / 2);
+  savePanel(window->mapView(), "map-field");
+}
+
+TEST_F(WorkbenchFixture, ANewerFieldRequestSupersedesTheOlder) {
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "room-panorama"));
+  QSignalSpy field(window->workbench(), &Workbench::fieldReady);
+  window->computeField("alv");
+  window->computeField("argyros");
+  ASSERT_TRUE(field.wait(kWaitMs));
+  QTest::qWait(200);
+  ASSERT_EQ(field.count(), 1);
+  EXPECT_TRUE(field.at(0).at(1).toString().startsWith("argyros"));
+  for (const auto& r : window->workbench()->field()) EXPECT_EQ(r.method, "argyros");
+}
+
+TEST_F(WorkbenchFixture, PlaybackStepsMoveTheCursorAndTheViews) {
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
+  PlaybackRequest r;
+  r.world = "lab";
+  r.options = window->optionsPanel()->options();
+  r.options.method = "hsv";
+  r.options.max_steps = 4;
+  r.home = Pose{};
+  r.start.x = 1.5;
+  r.start.y = 0.3;
+  r.start.heading = 0.2;
+  QSignalSpy ready(window->workbench(), &Workbench::playbackReady);
+  window->workbench()->runPlayback(r);
+  ASSERT_TRUE(ready.wait(kWaitMs)) << errors.join("; ").toStdString();
+  const PlaybackJob* pb = window->workbench()->playback();
+  ASSERT_NE(pb, nullptr);
+  const int steps = static_cast<int>(pb->run->steps.size());
+  ASSERT_GE(steps, 2);
+  PlaybackControls* controls = window->playbackControls();
+  EXPECT_EQ(controls->stepCount(), steps);
+
+  // Each step moves the map's cursor and brings that step's view, matches and vectors.
+  QSignalSpy shown(window.get(), &MainWindow::resultsShown);
+  ASSERT_TRUE(shown.wait(kWaitMs));  // step 0, shown when the run arrives
+  const QPointF first = window->mapView()->cursorScreenPosition();
+  controls->setStep(steps - 1);
+  EXPECT_EQ(window->mapView()->cursorStep(), steps - 1);
+  EXPECT_NE(window->mapView()->cursorScreenPosition(), first);
+  ASSERT_TRUE(shown.wait(kWaitMs));
+  ASSERT_NE(window->workbench()->pair(), nullptr);
+  EXPECT_EQ(window->workbench()->pair()->step, steps - 1);
+  EXPECT_EQ(static_cast<size_t>(window->correspondenceView()->lineCount()),
+            window->workbench()->pair()->pair->correspondences.size());
+  savePanel(window->mapView(), "map-playback");
+  savePanel(controls, "playback");
+
+  // Saved and opened again, the run shows the same steps.
+  const QString saved = q(tmp.path() / "run");
+  window->workbench()->saveRun(saved);
+  EXPECT_TRUE(QFile::exists(saved + "/trajectory.csv"));
+  QSignalSpy reopened(window->workbench(), &Workbench::playbackReady);
+  window->workbench()->openRun(saved);
+  ASSERT_TRUE(reopened.wait(kWaitMs)) << errors.join("; ").toStdString();
+  EXPECT_EQ(controls->stepCount(), steps);
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+}
+
+TEST_F(WorkbenchFixture, ExportsWriteNonEmptyFiles) {
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
+  for (const char* suffix : {"png", "svg", "pdf"}) {
+    const QString map = q(tmp.path() / (std::string("map.") + suffix));
+    const QString matches = q(tmp.path() / (std::string("matches.") + suffix));
+    EXPECT_TRUE(window->exportMap(map)) << errors.join("; ").toStdString();
+    EXPECT_TRUE(window->exportCorrespondences(matches)) << errors.join("; ").toStdString();
+    EXPECT_GT(QFile(map).size(), 100) << map.toStdString();
+    EXPECT_GT(QFile(matches).size(), 100) << matches.toStdString();
+  }
+  const QString csv = q(tmp.path() / "results.csv");
+  EXPECT_TRUE(window->exportResults(csv));
+  QFile f(csv);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  EXPECT_EQ(f.readAll().count('\n'), static_cast<qsizetype>(methodNames().size() + 1));
+  // A bad target is reported, not fatal.
+  EXPECT_FALSE(window->exportMap(q(tmp.path() / "no-such-dir" / "map.png")));
+  EXPECT_FALSE(errors.isEmpty());
+}
+
+TEST_F(WorkbenchFixture, BrokenDatasetGivesAnErrorNamingTheFile) {
+  test::writeText(tmp.path() / "broken" / "dataset.yaml", "format: native\nviews: [ {{{ not yaml ::: \n");
+  QSignalSpy reported(window.get(), &MainWindow::errorReported);
+  window->openDataset(q(tmp.path() / "broken"));
+  ASSERT_TRUE(reported.wait(kWaitMs));
+  EXPECT_TRUE(errors.join("\n").contains("dataset.yaml")) << errors.join("; ").toStdString();
+  EXPECT_EQ(window->dataset(), nullptr);
+}
+
+TEST(HelpTest, EveryMethodHasItsPaper) {
+  std::vector<std::string> documented;
+  for (const auto& m : methodReferences()) documented.emplace_back(m.name);
+  EXPECT_EQ(documented, methodNames());
+  const QString html = helpHtml();
+  for (const auto& m : methodNames()) EXPECT_TRUE(html.contains(QString::fromStdString(m))) << m;
+  EXPECT_TRUE(html.contains("bob")) << "formats come from the importer table";
+}
+
+}  // namespace
+}  // namespace hl::gui

@@ -1,0 +1,512 @@
+#include "widgets/correspondence_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <QEvent>
+#include <QGraphicsItem>
+#include <QGraphicsPathItem>
+#include <QGraphicsPixmapItem>
+#include <QGraphicsScene>
+#include <QGraphicsSimpleTextItem>
+#include <QGraphicsView>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPaintEngine>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPen>
+#include <QPixmap>
+#include <QScrollBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+
+#include "widgets/cvmat_qimage.h"
+
+namespace hl {
+
+namespace {
+constexpr double kMinZoom = 1.0 / 64.0;
+constexpr double kMaxZoom = 64.0;
+constexpr double kFeatureHitPx = 6.0;     // screen px around a feature that hover and click accept
+constexpr double kLineHitPx = 4.0;        // screen px around a line that a click accepts
+constexpr double kSelectionRadius = 6.0;  // scene px (image pixels of the home view)
+constexpr int kClickSlopPx = 3;           // a press and release closer than this is a click, not a drag
+const QColor kBackground(48, 48, 52);
+const QColor kSelection(255, 255, 255);
+
+QIcon swatch(const QColor& colour) {
+  QPixmap p(12, 12);
+  p.fill(colour);
+  return QIcon(p);
+}
+
+double squaredDistance(QPointF a, QPointF b) {
+  const QPointF d = a - b;
+  return QPointF::dotProduct(d, d);
+}
+
+double squaredSegmentDistance(QPointF p, QPointF a, QPointF b) {
+  const QPointF ab = b - a;
+  const double len2 = QPointF::dotProduct(ab, ab);
+  const double t = len2 > 0.0 ? std::clamp(QPointF::dotProduct(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return squaredDistance(p, a + t * ab);
+}
+
+}  // namespace
+
+// All lines of one category, with a dot at each end, painted in one go.
+class MatchLinesItem : public QGraphicsItem {
+ public:
+  explicit MatchLinesItem(const QColor& colour) : line_pen_(colour, 1.0), dot_pen_(colour, kDotPx) {
+    // Cosmetic (constant screen width at any zoom) and 1 px wide: Qt's fast cosmetic stroker.
+    line_pen_.setCosmetic(true);
+    dot_pen_.setCosmetic(true);
+    dot_pen_.setCapStyle(Qt::RoundCap);  // a wide point is a dot
+    // On screen the dots are blits of one small image: stroking thousands of wide points
+    // costs more than all the lines together.
+    const int side = static_cast<int>(std::ceil(kDotPx)) + 2;
+    dot_ = QImage(side, side, QImage::Format_ARGB32_Premultiplied);
+    dot_.fill(Qt::transparent);
+    QPainter p(&dot_);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(Qt::NoPen);
+    p.setBrush(colour);
+    p.drawEllipse(QRectF(side / 2.0 - kDotPx / 2, side / 2.0 - kDotPx / 2, kDotPx, kDotPx));
+  }
+
+  void setLines(std::vector<QLineF> lines) {
+    prepareGeometryChange();
+    lines_ = std::move(lines);
+    ends_.clear();
+    ends_.reserve(2 * lines_.size());
+    QRectF r;
+    for (const QLineF& l : lines_) {
+      ends_.push_back(l.p1());
+      ends_.push_back(l.p2());
+      r = r.united(QRectF(l.p1(), l.p2()).normalized());
+    }
+    // Cosmetic pens reach a few screen pixels beyond the geometry.
+    rect_ = lines_.empty() ? QRectF() : r.adjusted(-4, -4, 4, 4);
+  }
+
+  QRectF boundingRect() const override { return rect_; }
+
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+    if (lines_.empty()) return;
+    painter->setPen(line_pen_);
+    painter->drawLines(lines_.data(), static_cast<int>(lines_.size()));
+    if (painter->paintEngine()->type() != QPaintEngine::Raster) {  // SVG, PDF: real vector dots
+      painter->setPen(dot_pen_);
+      painter->drawPoints(ends_.data(), static_cast<int>(ends_.size()));
+      return;
+    }
+    const QTransform to_device = painter->worldTransform();
+    const QPointF half(dot_.width() / 2.0, dot_.height() / 2.0);
+    painter->save();
+    painter->resetTransform();
+    for (const QPointF& e : ends_) painter->drawImage(to_device.map(e) - half, dot_);
+    painter->restore();
+  }
+
+ private:
+  static constexpr double kDotPx = 3.5;  // screen px across a feature's dot
+  QPen line_pen_, dot_pen_;
+  QImage dot_;
+  std::vector<QLineF> lines_;
+  std::vector<QPointF> ends_;
+  QRectF rect_;
+};
+
+CorrespondenceView::CorrespondenceView(QWidget* parent)
+    : QWidget(parent),
+      view_(new QGraphicsView),
+      scene_(new QGraphicsScene(this)),
+      method_label_(new QLabel),
+      hover_label_(new QLabel) {
+  scene_->setItemIndexMethod(QGraphicsScene::NoIndex);  // a handful of items; hit tests are our own
+  scene_->setBackgroundBrush(kBackground);              // part of renderImage, unlike the view's brush
+  home_pixmap_ = scene_->addPixmap({});
+  current_pixmap_ = scene_->addPixmap({});
+  for (QGraphicsPixmapItem* p : {home_pixmap_, current_pixmap_}) {
+    p->setOffset(-0.5, -0.5);  // pixel centres at integer scene coordinates, as OpenCV's
+    p->setTransformationMode(Qt::SmoothTransformation);
+  }
+  // Drawn bottom to top: kept, no depth, filtered, outlier, used (what the method used on top).
+  const std::array<double, kMatchCategoryCount> z = {5, 4, 3, 2, 1};
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    lines_[i] = new MatchLinesItem(categoryColour(categoryAt(static_cast<int>(i))));
+    lines_[i]->setZValue(z[i]);
+    scene_->addItem(lines_[i]);
+    visible_[i] = true;
+  }
+  QPen sel(kSelection, 3.0);
+  sel.setCosmetic(true);
+  selection_ = scene_->addPath({}, sel);
+  selection_->setZValue(10);
+  message_ = scene_->addSimpleText({});
+  message_->setBrush(QColor(200, 200, 200));
+  message_->setZValue(20);
+
+  view_->setScene(scene_);
+  view_->setInteractive(false);  // no item receives events: hover and click are resolved here
+  view_->setDragMode(QGraphicsView::ScrollHandDrag);
+  view_->setTransformationAnchor(QGraphicsView::NoAnchor);  // zoomAt anchors at the mouse itself
+  view_->setResizeAnchor(QGraphicsView::AnchorViewCenter);
+  view_->setRenderHint(QPainter::Antialiasing);
+  view_->setBackgroundBrush(kBackground);
+  view_->setMouseTracking(true);
+  view_->viewport()->setMouseTracking(true);
+  view_->viewport()->installEventFilter(this);
+  view_->setMinimumSize(64, 48);
+
+  auto* legend = new QHBoxLayout;
+  legend->setContentsMargins(0, 0, 0, 0);
+  legend->addWidget(method_label_);
+  for (int i = 0; i < kMatchCategoryCount; ++i) {
+    const MatchCategory c = categoryAt(i);
+    auto* b = new QToolButton;
+    b->setCheckable(true);
+    b->setChecked(true);
+    b->setAutoRaise(true);
+    b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    b->setIcon(swatch(categoryColour(c)));
+    b->setToolTip(tr("Show or hide the %1 matches").arg(categoryName(c)));
+    connect(b, &QToolButton::toggled, this, [this, c](bool on) { setCategoryVisible(c, on); });
+    buttons_[static_cast<std::size_t>(i)] = b;
+    legend->addWidget(b);
+  }
+  legend->addStretch(1);
+
+  // Long descriptions must not widen the panel.
+  hover_label_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  hover_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  layout->addLayout(legend);
+  layout->addWidget(view_, 1);
+  layout->addWidget(hover_label_);
+  showMessage(tr("No matches"));
+}
+
+void CorrespondenceView::setPair(std::shared_ptr<const PairMatches> pair) {
+  if (!pair) {
+    showMessage(tr("No matches"));
+    return;
+  }
+  pair_ = std::move(pair);
+  flags_.clear();
+  method_.clear();
+  selected_ = -1;
+  message_->setVisible(false);
+  layoutImages();
+  rebuildLines();
+  setContentVisible(true);
+  updateSelection();
+  setHoverText({});
+  fitToWindow();
+}
+
+void CorrespondenceView::setFlags(std::vector<MatchFlags> flags, const QString& method) {
+  flags_ = std::move(flags);
+  method_ = method;
+  rebuildLines();
+}
+
+void CorrespondenceView::clearFlags() { setFlags({}, {}); }
+
+void CorrespondenceView::showMessage(const QString& text) {
+  pair_.reset();
+  flags_.clear();
+  method_.clear();
+  selected_ = -1;
+  rebuildLines();
+  updateSelection();
+  setContentVisible(false);
+  setHoverText({});
+  message_->setText(text);
+  message_->setVisible(true);
+  const QRectF r = message_->boundingRect();
+  message_->setPos(-r.width() / 2, -r.height() / 2);
+  scene_->setSceneRect(message_->sceneBoundingRect());
+  view_->resetTransform();
+  fit_ = true;
+}
+
+void CorrespondenceView::setContentVisible(bool visible) {
+  home_pixmap_->setVisible(visible);
+  current_pixmap_->setVisible(visible);
+  for (std::size_t i = 0; i < lines_.size(); ++i) lines_[i]->setVisible(visible && visible_[i]);
+  selection_->setVisible(visible);
+}
+
+void CorrespondenceView::layoutImages() {
+  const QImage home = matToQImage(pair_->home_view.image);
+  const QImage current = matToQImage(pair_->current_view.image);
+  home_pixmap_->setPixmap(QPixmap::fromImage(home));
+  current_pixmap_->setPixmap(QPixmap::fromImage(current));
+  const double hw = std::max(1, home.width()), hh = std::max(1, home.height());
+  const double cw = std::max(1, current.width());
+  // Similar widths are centred as they are; very different ones (another camera) are scaled
+  // to the home width so that neither image becomes a sliver.
+  const double ratio = cw / hw;
+  const double cs = ratio < 0.8 || ratio > 1.25 ? hw / cw : 1.0;
+  const double width = std::max(hw, cw * cs);
+  const double gap = std::max(16.0, 0.25 * hh);  // room for the lines to show their slope
+  home_place_ = {QPointF((width - hw) / 2 + 0.5, 0.5), 1.0};
+  current_place_ = {QPointF((width - cw * cs) / 2 + 0.5 * cs, hh + gap + 0.5 * cs), cs};
+  home_pixmap_->setPos(home_place_.origin);
+  home_pixmap_->setScale(home_place_.scale);
+  current_pixmap_->setPos(current_place_.origin);
+  current_pixmap_->setScale(current_place_.scale);
+  scene_->setSceneRect(home_pixmap_->sceneBoundingRect().united(current_pixmap_->sceneBoundingRect()));
+}
+
+MatchCategory CorrespondenceView::category(int index) const {
+  if (index < 0 || static_cast<std::size_t>(index) >= categories_.size()) return MatchCategory::Kept;
+  return categories_[static_cast<std::size_t>(index)];
+}
+
+void CorrespondenceView::rebuildLines() {
+  counts_.fill(0);
+  categories_.clear();
+  std::array<std::vector<QLineF>, kMatchCategoryCount> lines;
+  if (pair_) {
+    const auto& matches = pair_->correspondences;
+    const bool use_flags = flags_.size() == matches.size();
+    categories_.reserve(matches.size());
+    for (std::size_t k = 0; k < matches.size(); ++k) {
+      const MatchCategory c = use_flags ? matchCategory(flags_[k]) : MatchCategory::Kept;
+      categories_.push_back(c);
+      const auto i = static_cast<std::size_t>(c);
+      ++counts_[i];
+      const QPointF h = home_place_.toScene(matches[k].home.pixel.x, matches[k].home.pixel.y);
+      const QPointF p = current_place_.toScene(matches[k].current.pixel.x, matches[k].current.pixel.y);
+      lines[i].emplace_back(h, p);
+    }
+  }
+  for (std::size_t i = 0; i < lines.size(); ++i) lines_[i]->setLines(std::move(lines[i]));
+  updateLegend();
+}
+
+void CorrespondenceView::updateLegend() {
+  QString title;
+  if (pair_) {
+    const auto kept = pair_->correspondences.size();
+    const auto candidates = pair_->result.matches.size();
+    title = tr("%1 of %2 candidates kept").arg(kept).arg(candidates);
+    if (!method_.isEmpty()) {
+      const bool fits = flags_.size() == kept;
+      title += fits ? tr(" · %1:").arg(method_) : tr(" · %1: flags do not fit these matches").arg(method_);
+    }
+  }
+  method_label_->setText(title);
+  for (std::size_t i = 0; i < buttons_.size(); ++i) {
+    buttons_[i]->setText(QStringLiteral("%1 %2").arg(categoryName(categoryAt(static_cast<int>(i)))).arg(counts_[i]));
+    buttons_[i]->setEnabled(counts_[i] > 0);
+  }
+}
+
+void CorrespondenceView::setCategoryVisible(MatchCategory c, bool visible) {
+  const auto i = static_cast<std::size_t>(c);
+  visible_[i] = visible;
+  lines_[i]->setVisible(visible && pair_ != nullptr);
+  if (buttons_[i]->isChecked() != visible) buttons_[i]->setChecked(visible);  // re-enters once, harmlessly
+}
+
+bool CorrespondenceView::categoryVisible(MatchCategory c) const { return visible_[static_cast<std::size_t>(c)]; }
+
+int CorrespondenceView::lineCount() const {
+  int n = 0;
+  for (std::size_t i = 0; i < counts_.size(); ++i)
+    if (visible_[i]) n += counts_[i];
+  return n;
+}
+
+int CorrespondenceView::lineCount(MatchCategory c) const { return counts_[static_cast<std::size_t>(c)]; }
+
+std::optional<QPointF> CorrespondenceView::featureScenePos(int index, bool home) const {
+  if (!pair_ || index < 0 || static_cast<std::size_t>(index) >= pair_->correspondences.size()) return std::nullopt;
+  const Correspondence& m = pair_->correspondences[static_cast<std::size_t>(index)];
+  return home ? home_place_.toScene(m.home.pixel.x, m.home.pixel.y)
+              : current_place_.toScene(m.current.pixel.x, m.current.pixel.y);
+}
+
+void CorrespondenceView::selectMatch(int index) {
+  const bool valid = pair_ && index >= 0 && static_cast<std::size_t>(index) < pair_->correspondences.size();
+  selected_ = valid ? index : -1;
+  updateSelection();
+  if (valid) {
+    const QRectF r = QRectF(*featureScenePos(index, true), *featureScenePos(index, false)).normalized();
+    view_->ensureVisible(r, 20, 20);
+  }
+}
+
+void CorrespondenceView::updateSelection() {
+  QPainterPath path;
+  if (selected_ >= 0) {
+    const QPointF h = *featureScenePos(selected_, true), c = *featureScenePos(selected_, false);
+    path.moveTo(h);
+    path.lineTo(c);
+    path.addEllipse(h, kSelectionRadius, kSelectionRadius);
+    path.addEllipse(c, kSelectionRadius, kSelectionRadius);
+  }
+  selection_->setPath(path);
+}
+
+double CorrespondenceView::zoom() const { return view_->transform().m11(); }
+
+void CorrespondenceView::fitToWindow() {
+  fit_ = true;
+  if (!pair_) return;
+  view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+}
+
+void CorrespondenceView::zoomAt(QPoint view_pos, double factor) {
+  if (!pair_) return;
+  const double target = std::clamp(zoom() * factor, kMinZoom, kMaxZoom);
+  const QPointF anchor = view_->mapToScene(view_pos);
+  view_->scale(target / zoom(), target / zoom());
+  // Scroll so that the scene point under the mouse stays under it.
+  const QPoint moved = view_->mapFromScene(anchor) - view_pos;
+  view_->horizontalScrollBar()->setValue(view_->horizontalScrollBar()->value() + moved.x());
+  view_->verticalScrollBar()->setValue(view_->verticalScrollBar()->value() + moved.y());
+  fit_ = false;
+}
+
+int CorrespondenceView::nearestFeature(QPoint view_pos, bool* home) const {
+  if (!pair_) return -1;
+  const QPointF p = view_->mapToScene(view_pos);
+  const double radius = kFeatureHitPx / zoom();
+  double best = radius * radius;
+  int found = -1;
+  for (std::size_t k = 0; k < categories_.size(); ++k) {
+    if (!visible_[static_cast<std::size_t>(categories_[k])]) continue;
+    for (const bool h : {true, false}) {
+      const double d = squaredDistance(p, *featureScenePos(static_cast<int>(k), h));
+      if (d <= best) {
+        best = d;
+        found = static_cast<int>(k);
+        if (home) *home = h;
+      }
+    }
+  }
+  return found;
+}
+
+int CorrespondenceView::nearestLine(QPoint view_pos) const {
+  if (!pair_) return -1;
+  const QPointF p = view_->mapToScene(view_pos);
+  const double radius = kLineHitPx / zoom();
+  double best = radius * radius;
+  int found = -1;
+  for (std::size_t k = 0; k < categories_.size(); ++k) {
+    if (!visible_[static_cast<std::size_t>(categories_[k])]) continue;
+    const int i = static_cast<int>(k);
+    const double d = squaredSegmentDistance(p, *featureScenePos(i, true), *featureScenePos(i, false));
+    if (d <= best) {
+      best = d;
+      found = i;
+    }
+  }
+  return found;
+}
+
+QString CorrespondenceView::describeMatch(int index, bool home_side) const {
+  const Correspondence& m = pair_->correspondences[static_cast<std::size_t>(index)];
+  const auto depth = [](const View& v, cv::Point2d px) -> std::optional<double> {
+    if (auto d = v.depthAt(px)) return static_cast<double>(*d);
+    return std::nullopt;
+  };
+  const QString home = describeObservation(m.home, depth(pair_->home_view, m.home.pixel));
+  const QString current = describeObservation(m.current, depth(pair_->current_view, m.current.pixel));
+  QString text =
+      home_side ? tr("home: %1  →  current: %2").arg(home, current) : tr("current: %1  ←  home: %2").arg(current, home);
+  text = tr("match %1 (%2) · ").arg(index).arg(categoryName(category(index))) + text;
+  if (m.index >= 0 && static_cast<std::size_t>(m.index) < pair_->result.matches.size()) {
+    const Match& d = pair_->result.matches[static_cast<std::size_t>(m.index)];
+    text += tr(" · descriptor distance %1").arg(static_cast<double>(d.distance), 0, 'f', 1);
+    const double second = static_cast<double>(d.second_distance);
+    if (std::isfinite(second) && second > 0.0)
+      text +=
+          tr(", second %1, ratio %2").arg(second, 0, 'f', 1).arg(static_cast<double>(d.distance) / second, 0, 'f', 2);
+  }
+  return text;
+}
+
+void CorrespondenceView::setHoverText(const QString& text) {
+  if (text == hover_text_) return;
+  hover_text_ = text;
+  hover_label_->setText(text);
+  emit featureHovered(text);
+}
+
+bool CorrespondenceView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != view_->viewport()) return QWidget::eventFilter(watched, event);
+  switch (event->type()) {
+    case QEvent::MouseMove: {
+      const auto* e = static_cast<QMouseEvent*>(event);
+      bool home = true;
+      const int k = nearestFeature(e->position().toPoint(), &home);
+      setHoverText(k >= 0 ? describeMatch(k, home) : QString());
+      break;
+    }
+    case QEvent::MouseButtonPress: {
+      const auto* e = static_cast<QMouseEvent*>(event);
+      if (e->button() == Qt::LeftButton) {
+        press_pos_ = e->position().toPoint();
+        pressed_ = true;
+      }
+      break;
+    }
+    case QEvent::MouseButtonRelease: {
+      const auto* e = static_cast<QMouseEvent*>(event);
+      if (e->button() != Qt::LeftButton || !pressed_) break;
+      pressed_ = false;
+      const QPoint pos = e->position().toPoint();
+      if ((pos - press_pos_).manhattanLength() > kClickSlopPx || !pair_) break;  // a drag pans
+      int k = nearestFeature(pos, nullptr);
+      if (k < 0) k = nearestLine(pos);
+      selected_ = k;
+      updateSelection();
+      emit matchSelected(k);
+      break;
+    }
+    case QEvent::MouseButtonDblClick: fitToWindow(); return true;
+    case QEvent::Wheel: {
+      const auto* e = static_cast<QWheelEvent*>(event);
+      const double steps = e->angleDelta().y() / 120.0;
+      if (steps != 0.0) zoomAt(e->position().toPoint(), std::pow(1.25, steps));
+      return true;
+    }
+    case QEvent::Leave: setHoverText({}); break;
+    case QEvent::Resize:
+      if (fit_) fitToWindow();
+      break;
+    default: break;
+  }
+  return false;
+}
+
+QImage CorrespondenceView::renderImage() const {
+  const QRectF source = scene_->sceneRect();
+  QImage image(std::max(1, static_cast<int>(std::ceil(source.width()))),
+               std::max(1, static_cast<int>(std::ceil(source.height()))), QImage::Format_RGB32);
+  image.fill(kBackground);
+  QPainter painter(&image);
+  paintScene(painter, QRectF(image.rect()));
+  return image;
+}
+
+void CorrespondenceView::paintScene(QPainter& painter, const QRectF& target) const {
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setRenderHint(QPainter::SmoothPixmapTransform);
+  scene_->render(&painter, target, scene_->sceneRect(), Qt::KeepAspectRatio);
+}
+
+}  // namespace hl

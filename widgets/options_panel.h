@@ -1,0 +1,91 @@
+#pragma once
+// Every option the workbench computes with, as typed forms: the feature extractor and
+// matcher, the playback runner (method, step lengths, motion noise, seed) and one section per
+// homing method, generated from the preset field table (homing/preset_fields.h). A preset
+// combo applies the built-in presets or a file; "Reset to defaults" restores the papers'
+// values.
+//
+//   auto* panel = new hl::OptionsPanel;
+//   panel->applyPreset("table-4.1", &error);
+//   connect(panel, &hl::OptionsPanel::featuresChanged, app, &App::recomputeMatches);
+//   connect(panel, &hl::OptionsPanel::homingChanged, app, &App::recomputeVectors);
+//   if (panel->validationError().isEmpty()) run(panel->options());
+//
+// Signals: a change (an edit, setOptions, a preset, reset, restore) emits the signal of each
+// group it changed, once every section is valid again. While any section is invalid (marked
+// red, validationError() names it) nothing is emitted; options() still returns what the
+// forms show, invalid fields included, so check validationError() before computing.
+
+#include <string>
+#include <vector>
+
+#include <QSettings>
+#include <QString>
+#include <QWidget>
+
+#include "features/pair_matching.h"
+#include "homing/homing_options.h"
+#include "playback/playback.h"
+
+class QComboBox;
+class QLabel;
+class QToolBox;
+
+namespace hl {
+
+class OptionsForm;
+
+class OptionsPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit OptionsPanel(QWidget* parent = nullptr);
+
+  void setOptions(const PlaybackOptions& options);
+  PlaybackOptions options() const { return value_; }
+  FeatureOptions featureOptions() const { return value_.features; }
+  HomingOptions homingOptions() const { return value_.homing; }
+
+  // A built-in preset (builtinPresets(), e.g. "table-4.1") or a preset file, applied over the
+  // current homing options. On error *error (if given) says why and nothing changes.
+  bool applyPreset(const QString& name_or_file, QString* error);
+  void resetToDefaults();
+
+  // Every field under the group "options" (homing fields by their preset key, as preset text).
+  void save(QSettings& settings) const;
+  // Fields missing or unreadable in `settings` keep their current value.
+  void restore(QSettings& settings);
+
+  // "" when every section's check() passes, else "<section>: <message>" of the first failing one.
+  QString validationError() const;
+
+  // The forms, in toolbox order (Extractor, Matcher, Playback, then the homing sections).
+  const std::vector<OptionsForm*>& forms() const { return forms_; }
+
+ signals:
+  void featuresChanged();  // extractor or matcher options changed (the app recomputes matches)
+  void homingChanged();    // a method's options changed (the app recomputes vectors)
+  void playbackChanged();  // the playback runner's options changed
+
+ private:
+  enum class Group { Features, Homing, Playback };
+  void addSection(const QString& title, Group group, OptionsForm* form);
+  void buildFeatureSections();
+  void buildPlaybackSection();
+  void buildHomingSections();
+  void applyClicked();
+  void changed();  // after any change: refresh markers, emit what changed if valid
+  void refreshAll();
+  std::string fingerprint(Group g) const;
+
+  PlaybackOptions value_;
+  std::vector<OptionsForm*> forms_;
+  std::vector<Group> groups_;
+  std::vector<QString> titles_;
+  std::string emitted_[3];  // fingerprints last announced, per Group
+  QComboBox* preset_;
+  QToolBox* toolbox_;
+  QLabel* status_;
+};
+
+}  // namespace hl
