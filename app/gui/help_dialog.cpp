@@ -35,8 +35,9 @@ const std::vector<MethodReference>& methodReferences() {
 }
 
 QString helpHtml() {
-  QString html = QStringLiteral("<h2>Dataset formats</h2><p>File &gt; Open Dataset reads a folder in place; the "
-                                "first format whose layout matches is used.</p><table cellpadding='3'>");
+  QString html = QStringLiteral(
+      "<h2>Dataset formats</h2><p>File &gt; Open Dataset reads a folder in place; the "
+      "first format whose layout matches is used.</p><table cellpadding='3'>");
   for (const Importer& imp : importers())
     html += QString("<tr><td><b>%1</b></td><td>%2</td></tr>")
                 .arg(QString::fromUtf8(imp.name).toHtmlEscaped(), QString::fromUtf8(imp.summary).toHtmlEscaped());

@@ -64,15 +64,20 @@ void MainWindow::buildFileMenu() {
   file->addAction(tr("&Save Playback Run…"), QKeySequence(tr("Ctrl+Shift+S")), this, &MainWindow::chooseRunToSave);
   QMenu* exports = file->addMenu(tr("&Export"));
   exports->addAction(tr("&Correspondences…"), this, [this] {
-    exportDialog(tr("Export Correspondences"), [this](const QString& p) { return exportCorrespondences(p); }, false);
+    exportDialog(
+        tr("Export Correspondences"), [this](const QString& p) { return exportCorrespondences(p); }, false);
   });
-  exports->addAction(tr("&Map…"), QKeySequence(tr("Ctrl+E")), this,
-                     [this] { exportDialog(tr("Export Map"), [this](const QString& p) { return exportMap(p); }, false); });
+  exports->addAction(tr("&Map…"), QKeySequence(tr("Ctrl+E")), this, [this] {
+    exportDialog(
+        tr("Export Map"), [this](const QString& p) { return exportMap(p); }, false);
+  });
   exports->addAction(tr("&3D View…"), this, [this] {
-    exportDialog(tr("Export 3D View"), [this](const QString& p) { return export3d(p); }, false);
+    exportDialog(
+        tr("Export 3D View"), [this](const QString& p) { return export3d(p); }, false);
   });
   exports->addAction(tr("&Results Table (CSV)…"), this, [this] {
-    exportDialog(tr("Export Results"), [this](const QString& p) { return exportResults(p); }, true);
+    exportDialog(
+        tr("Export Results"), [this](const QString& p) { return exportResults(p); }, true);
   });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -154,7 +159,8 @@ bool MainWindow::exportCorrespondences(const QString& path) {
   const QSize scene = matches_->graphicsView()->sceneRect().size().toSize();
   const QSize size = scene.isEmpty() ? QSize(800, 600) : scene;
   QString error;
-  if (exportPainting(path, size, [this](QPainter& p, const QRectF& r) { matches_->paintScene(p, r); }, &error))
+  if (exportPainting(
+          path, size, [this](QPainter& p, const QRectF& r) { matches_->paintScene(p, r); }, &error))
     return true;
   reportError(tr("Cannot export"), error);
   return false;
@@ -174,7 +180,8 @@ bool MainWindow::export3d(const QString& path) {
     return false;
   }
   QString error;
-  if (exportPainting(path, image.size(), [&image](QPainter& p, const QRectF& r) { p.drawImage(r, image); }, &error))
+  if (exportPainting(
+          path, image.size(), [&image](QPainter& p, const QRectF& r) { p.drawImage(r, image); }, &error))
     return true;
   reportError(tr("Cannot export"), error);
   return false;

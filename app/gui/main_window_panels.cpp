@@ -98,9 +98,8 @@ void MainWindow::connectWorkbench() {
     results_->showMessage(e);
   });
   connect(wb, &Workbench::resultsReady, this, [this] { showResults(); });
-  connect(wb, &Workbench::fieldStarted, this, [this](const QString& m) {
-    statusBar()->showMessage(tr("Computing the %1 field…").arg(m));
-  });
+  connect(wb, &Workbench::fieldStarted, this,
+          [this](const QString& m) { statusBar()->showMessage(tr("Computing the %1 field…").arg(m)); });
   connect(wb, &Workbench::fieldReady, this, [this](const std::vector<FieldRow>& rows, const QString& title) {
     map_->setField(rows, title);
     statusBar()->showMessage(tr("%1: %2 cells").arg(title).arg(map_->fieldArrowCount()), 10000);
@@ -185,12 +184,11 @@ void MainWindow::showPair(const PairJob& pair) {
     view3d_->clear();
     reportError(tr("Cannot show the pair in 3D"), QString::fromStdString(e.what()));
   }
-  statusBar()->showMessage(
-      tr("%1 matches (%2 home, %3 current features)")
-          .arg(pair.pair->correspondences.size())
-          .arg(pair.pair->home.keypoints.size())
-          .arg(pair.pair->current.keypoints.size()),
-      10000);
+  statusBar()->showMessage(tr("%1 matches (%2 home, %3 current features)")
+                               .arg(pair.pair->correspondences.size())
+                               .arg(pair.pair->home.keypoints.size())
+                               .arg(pair.pair->current.keypoints.size()),
+                           10000);
 }
 
 void MainWindow::showResults() {
@@ -202,7 +200,8 @@ void MainWindow::showResults() {
 }
 
 void MainWindow::showVectors() {
-  const std::vector<MethodResult>& rows = workbench_->results();  // The lines take the chosen method's flags; by default the first method that succeeded.
+  const std::vector<MethodResult>& rows =
+      workbench_->results();  // The lines take the chosen method's flags; by default the first method that succeeded.
   const MethodResult* flagged = nullptr;
   for (const auto& r : rows)
     if (QString::fromStdString(r.method) == flag_method_) flagged = &r;
@@ -234,8 +233,8 @@ void MainWindow::showPlayback(const PlaybackJob& job) {
   for (const auto& s : job.run->steps) poses.push_back(s.pose);
   view3d_->setTrajectory(poses);
   playback_controls_->setStepCount(static_cast<int>(job.run->steps.size()));
-  playback_controls_->setLabel(QString::fromStdString(job.run->method + " in " + job.run->environment + " — " +
-                                                      job.run->stop_reason));
+  playback_controls_->setLabel(
+      QString::fromStdString(job.run->method + " in " + job.run->environment + " — " + job.run->stop_reason));
   for (auto* dock : findChildren<QDockWidget*>())
     if (dock->objectName() == "playbackDock" || dock->objectName() == "mapDock") dock->raise();
 }

@@ -23,8 +23,7 @@ class PlaybackDialog : public QDialog {
   Q_OBJECT
 
  public:
-  PlaybackDialog(std::shared_ptr<const Dataset> dataset, int home, PlaybackOptions options,
-                 QWidget* parent = nullptr);
+  PlaybackDialog(std::shared_ptr<const Dataset> dataset, int home, PlaybackOptions options, QWidget* parent = nullptr);
   PlaybackRequest request() const;
 
   QComboBox* environmentBox() const { return environment_; }

@@ -1,7 +1,8 @@
 #pragma once
 // `hominglab --screenshot FILE.png`: once the window shows the dataset, its first snapshot
 // and (with two or more snapshots) the default pair's matches and homing vectors, or right
-// away when no dataset was asked for, grab the window into a PNG and quit. Any reported error, or a stall, quits with a non-zero code instead.
+// away when no dataset was asked for, grab the window into a PNG and quit. Any reported error, or a stall, quits with a
+// non-zero code instead.
 //
 //   hl::gui::ScreenshotOnReady shot(&window, "gui.png", /*expect_dataset=*/true);
 //   return app.exec();

@@ -46,8 +46,8 @@ class Workbench : public QObject {
   void setMethods(std::vector<std::string> methods);
   std::vector<std::string> methods() const;
 
-  void recomputeMatches();  // extractor or matcher changed
-  void recomputeVectors();  // a method's options changed (same matches)
+  void recomputeMatches();                       // extractor or matcher changed
+  void recomputeVectors();                       // a method's options changed (same matches)
   void computeField(const std::string& method);  // the home's field over the grid
   void runPlayback(const PlaybackRequest& request);
   // A run saved by `hominglab-cli playback` or the GUI (trajectory.csv + run.json). Its world

@@ -29,10 +29,10 @@ struct PairJob {
   std::shared_ptr<const PairMatches> pair;
   std::shared_ptr<const HomingInput> input;
   Snapshot home_snapshot, current_snapshot;  // copies (a playback step's: its pose and IMU)
-  std::optional<HomingTruth> truth;     // both snapshots have ground truth
-  std::optional<double> current_heading;  // rad, world: to draw robot-frame vectors on the map
-  int home = -1, current = -1;          // snapshot indices; -1 for a playback step's rendered view
-  int step = -1;                        // playback step, or -1
+  std::optional<HomingTruth> truth;          // both snapshots have ground truth
+  std::optional<double> current_heading;     // rad, world: to draw robot-frame vectors on the map
+  int home = -1, current = -1;               // snapshot indices; -1 for a playback step's rendered view
+  int step = -1;                             // playback step, or -1
 };
 
 // Loads the chosen view of both snapshots, extracts (through the cache, may be null) and matches.
@@ -57,7 +57,7 @@ ViewSpec worldViewSpec(const std::string& kind, const std::string& size = {});
 inline constexpr unsigned long long kHomeNoiseStream = 0x686f6d65;  // "home"
 
 struct PlaybackRequest {
-  std::string world;       // a synthetic world (lab, clutter, field, room-grid); "" = the open dataset
+  std::string world;  // a synthetic world (lab, clutter, field, room-grid); "" = the open dataset
   unsigned long long world_seed = 1;
   std::string view = "strip";  // world: strip, pano or rgbd
   Pose home, start;            // world: poses; dataset: start only (home is home_id's ground truth)
@@ -76,8 +76,8 @@ struct PlaybackJob {
   std::string options_json;  // what made the run (run.json's "options"), so a saved run can be rebuilt
 };
 
-PlaybackJob playbackJob(const PlaybackRequest& request, const std::shared_ptr<const Dataset>& ds,
-                        FeatureCache* cache, const JobContext& ctx);
+PlaybackJob playbackJob(const PlaybackRequest& request, const std::shared_ptr<const Dataset>& ds, FeatureCache* cache,
+                        const JobContext& ctx);
 
 // The current view of one step of a playback run matched against its home again, so the
 // correspondence view and the results follow the playback cursor.

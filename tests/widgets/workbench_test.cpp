@@ -3,6 +3,7 @@
 // Screenshots of every panel go to $HOMINGLAB_SCREENSHOT_DIR (the build's screenshots/).
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
@@ -17,6 +18,7 @@
 #include "help_dialog.h"
 #include "homing/registry.h"
 #include "main_window.h"
+#include "playback_dialog.h"
 #include "testing.h"
 #include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
@@ -68,9 +70,9 @@ struct WorkbenchFixture : ::testing::Test {
   size_t coreMatchCount() const {
     const Dataset& ds = *window->dataset();
     const Workbench* wb = window->workbench();
-    const PairMatches p =
-        matchSnapshots(ds, ds.snapshots[static_cast<size_t>(wb->home())], ds.snapshots[static_cast<size_t>(wb->current())],
-                       window->optionsPanel()->featureOptions(), nullptr);
+    const PairMatches p = matchSnapshots(ds, ds.snapshots[static_cast<size_t>(wb->home())],
+                                         ds.snapshots[static_cast<size_t>(wb->current())],
+                                         window->optionsPanel()->featureOptions(), nullptr);
     return p.correspondences.size();
   }
 
@@ -194,6 +196,53 @@ TEST_F(WorkbenchFixture, ANewerFieldRequestSupersedesTheOlder) {
   ASSERT_EQ(field.count(), 1);
   EXPECT_TRUE(field.at(0).at(1).toString().startsWith("argyros"));
   for (const auto& r : window->workbench()->field()) EXPECT_EQ(r.method, "argyros");
+}
+
+TEST_F(WorkbenchFixture, CancelStopsTheFieldAndDropsItsResult) {
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "room-panorama"));
+  QSignalSpy field(window->workbench(), &Workbench::fieldReady);
+  QSignalSpy busy(&window->workbench()->jobs(), &JobRunner::busyChanged);
+  window->computeField("alv");
+  ASSERT_TRUE(window->workbench()->jobs().running("field"));
+  window->workbench()->jobs().cancelAll();
+  EXPECT_FALSE(window->workbench()->jobs().busy());
+  ASSERT_FALSE(busy.isEmpty());
+  EXPECT_FALSE(busy.last().at(0).toBool());
+  EXPECT_FALSE(field.wait(1500)) << "a cancelled field must not arrive";
+  EXPECT_TRUE(window->workbench()->field().empty());
+}
+
+TEST_F(WorkbenchFixture, ClicksOnTheMapPickHomeAndCurrent) {
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
+  const Dataset& ds = *window->dataset();
+  const int cell = static_cast<int>(ds.find("g_2_2") - ds.snapshots.data());
+  const int other = static_cast<int>(ds.find("g_0_2") - ds.snapshots.data());
+  QSignalSpy results(window.get(), &MainWindow::resultsShown);
+  emit window->mapView()->snapshotClicked(cell, Qt::ShiftModifier);
+  EXPECT_EQ(window->workbench()->home(), cell);
+  EXPECT_EQ(window->datasetPanel()->home(), cell);
+  emit window->mapView()->snapshotClicked(other, Qt::NoModifier);
+  EXPECT_EQ(window->workbench()->current(), other);
+  EXPECT_EQ(window->datasetPanel()->current(), other);
+  ASSERT_TRUE(results.wait(kWaitMs));
+  EXPECT_EQ(window->workbench()->pair()->home, cell);
+  EXPECT_EQ(window->workbench()->pair()->current, other);
+}
+
+TEST_F(WorkbenchFixture, PlaybackDialogBuildsTheRequest) {
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "room-panorama"));
+  PlaybackOptions o;
+  o.method = "alv";
+  PlaybackDialog dialog(window->workbench()->dataset(), window->workbench()->home(), o);
+  // A grid dataset is offered first: the run is on it, with the chosen home snapshot.
+  PlaybackRequest grid = dialog.request();
+  EXPECT_TRUE(grid.world.empty());
+  EXPECT_EQ(grid.options.method, "alv");
+  EXPECT_FALSE(grid.home_id.empty());
+  dialog.environmentBox()->setCurrentIndex(1);  // the first synthetic world
+  const PlaybackRequest world = dialog.request();
+  EXPECT_EQ(world.world, "lab");
+  EXPECT_EQ(world.view, "strip");
 }
 
 TEST_F(WorkbenchFixture, PlaybackStepsMoveTheCursorAndTheViews) {
