@@ -299,7 +299,9 @@ void CorrespondenceView::updateLegend() {
   if (pair_) {
     const auto kept = pair_->correspondences.size();
     const auto candidates = pair_->result.matches.size();
-    title = tr("%1 of %2 candidates kept").arg(kept).arg(candidates);
+    // KLT tracks (a tracked playback step) come without matcher candidates.
+    title = candidates == 0 && kept > 0 ? tr("%1 tracked correspondences").arg(kept)
+                                        : tr("%1 of %2 candidates kept").arg(kept).arg(candidates);
     if (!method_.isEmpty()) {
       const bool fits = flags_.size() == kept;
       title += fits ? tr(" · %1:").arg(method_) : tr(" · %1: flags do not fit these matches").arg(method_);

@@ -140,6 +140,8 @@ std::vector<FieldRow> fieldJob(const std::shared_ptr<const Dataset>& ds, const s
 PlaybackJob playbackJob(const PlaybackRequest& request, const std::shared_ptr<const Dataset>& ds, FeatureCache* cache,
                         const JobContext& ctx) {
   if (std::string e = request.options.check(); !e.empty()) throw std::invalid_argument(e);
+  PlaybackOptions options = request.options;
+  options.keep_tracks = true;  // tracked steps show their KLT tracks
   PlaybackJob job;
   Observation home;
   Pose home_pose;
@@ -170,8 +172,8 @@ PlaybackJob playbackJob(const PlaybackRequest& request, const std::shared_ptr<co
     job.dataset = ds;  // GridEnvironment keeps a reference: the dataset must outlive it
   }
   ctx.throwIfCancelled();
-  job.run = std::make_shared<PlaybackRun>(
-      runPlayback(*job.environment, home, home_pose, request.start, request.options, cache, ctx));
+  job.run =
+      std::make_shared<PlaybackRun>(runPlayback(*job.environment, home, home_pose, request.start, options, cache, ctx));
   job.home = std::make_shared<Observation>(std::move(home));
   job.map = job.environment->map();
   job.sonar = job.environment->sonarConfig();
@@ -190,7 +192,16 @@ PairJob playbackStepJob(const PlaybackJob& playback, int step, const FeatureOpti
   Rng rng(hashCombine(static_cast<uint64_t>(step), kHomeNoiseStream + 1));
   Observation seen = playback.environment->observe(s.pose, rng);
   ctx.throwIfCancelled();
-  auto pair = std::make_shared<PairMatches>(matchViews(playback.home->view, seen.view, options, cache));
+  // A tracked step shows the KLT tracks its method saw; any other step is matched again.
+  std::shared_ptr<PairMatches> pair;
+  if (s.tracks.empty()) {
+    pair = std::make_shared<PairMatches>(matchViews(playback.home->view, seen.view, options, cache));
+  } else {
+    pair = std::make_shared<PairMatches>();
+    pair->home_view = playback.home->view;
+    pair->current_view = seen.view;
+    pair->correspondences = s.tracks;
+  }
   auto input = std::make_shared<HomingInput>();
   input->matches = pair->correspondences;
   input->home_tilt = playback.home->imu;

@@ -203,6 +203,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
       MatchTracker::Frame f = tracker.step(obs.view, previous_rotate);
       s.track_seconds = secondsSince(t);
       in.matches = std::move(f.correspondences);
+      if (options.keep_tracks) s.tracks = in.matches;
       // One time unit per step (the EKF's speed is per step); none when the robot stayed put
       // (a failed step), so the constant-velocity model predicts no motion that did not happen.
       frame.dt = moved_since_view ? 1.0 : 0.0;

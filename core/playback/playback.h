@@ -93,6 +93,7 @@ struct PlaybackOptions {
   double relative_stop = 0.1;  // goedeme-ekf: stop when this share of the first estimate is left
   bool track = false;          // track the start's matches by KLT instead of matching each step
   bool stop_on_collision = true;
+  bool keep_tracks = false;     // tracked runs: keep each step's KLT correspondences (the GUI shows them)
   unsigned long long seed = 1;  // motion and sensor noise
   std::string check() const;    // empty if valid (includes the method name and its options)
 };
@@ -105,6 +106,8 @@ struct PlaybackStep {
   std::string source;                                 // grid database: snapshot shown
   HomingVector vector;                                // flags cleared to keep runs small
   int matches = 0;                                    // correspondences given to the method
+  std::vector<Correspondence> tracks;                 // with keep_tracks: a tracked step's KLT correspondences
+                                                      // (index = the start match); empty when matched afresh
   std::optional<SonarRanges> sonar;                   // reading at this step
   std::optional<double> travel;                       // rad, robot frame: heading actually driven (RHSV: the valley's)
   double rotate = 0.0;                                // rad, commanded turn (RHSV: sum over its short steps)

@@ -164,8 +164,11 @@ TEST(Playback, GoedemeEkfTrackedInTheLab) {
   const WorldEnvironment lab = world("lab", simPanoramaSpec(360, 75));
   const Pose home{.x = 0.0, .y = 0.0, .heading = 0.0};
   const Pose start{.x = -1.2, .y = 0.4, .heading = -0.2};
-  const PlaybackRun r = run(lab, home, start, options("goedeme-ekf", 10));
+  PlaybackOptions o = options("goedeme-ekf", 10);
+  o.keep_tracks = true;
+  const PlaybackRun r = run(lab, home, start, o);
   EXPECT_LT(r.final_error, 0.5 * distance(start, home));
+  EXPECT_TRUE(r.steps[0].tracks.empty()) << "the start is matched, not tracked";
   EXPECT_EQ(r.collisions, 0);
   ASSERT_GE(r.steps.size(), 3u);
   // Matched once: later steps only track (no extraction), and the EKF's remaining share of
@@ -176,6 +179,7 @@ TEST(Playback, GoedemeEkfTrackedInTheLab) {
     EXPECT_EQ(s.extract_seconds, 0.0);
     EXPECT_GT(s.track_seconds, 0.0);
     EXPECT_GT(s.matches, 10);
+    EXPECT_EQ(static_cast<int>(s.tracks.size()), s.matches) << "kept tracks are what the method saw";
     ASSERT_TRUE(s.vector.relative_distance && r.steps[k - 1].vector.relative_distance);
     EXPECT_LT(*s.vector.relative_distance, *r.steps[k - 1].vector.relative_distance);
   }

@@ -292,6 +292,31 @@ TEST_F(WorkbenchFixture, PlaybackStepsMoveTheCursorAndTheViews) {
   EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
 }
 
+TEST_F(WorkbenchFixture, TrackedPlaybackStepsShowTheirKltTracks) {
+  PlaybackRequest r;
+  r.world = "lab";
+  r.view = "pano";
+  r.options = window->optionsPanel()->options();
+  r.options.method = "goedeme-ekf";
+  r.options.max_steps = 3;
+  r.start = Pose{.x = -1.2, .y = 0.4, .heading = -0.2};
+  QSignalSpy ready(window->workbench(), &Workbench::playbackReady);
+  QSignalSpy shown(window.get(), &MainWindow::resultsShown);
+  window->workbench()->runPlayback(r);
+  ASSERT_TRUE(ready.wait(kWaitMs)) << errors.join("; ").toStdString();
+  const PlaybackRun& run = *window->workbench()->playback()->run;
+  ASSERT_GE(run.steps.size(), 2u);
+  ASSERT_FALSE(run.steps[1].tracks.empty());
+  ASSERT_TRUE(shown.wait(kWaitMs));  // step 0: matched
+  window->playbackControls()->setStep(1);
+  ASSERT_TRUE(shown.wait(kWaitMs));
+  const PairJob* pair = window->workbench()->pair();
+  ASSERT_NE(pair, nullptr);
+  EXPECT_EQ(pair->step, 1);
+  EXPECT_EQ(pair->pair->correspondences.size(), run.steps[1].tracks.size());
+  EXPECT_EQ(static_cast<size_t>(window->correspondenceView()->lineCount()), run.steps[1].tracks.size());
+}
+
 TEST_F(WorkbenchFixture, ExportsWriteNonEmptyFiles) {
   ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
   for (const char* suffix : {"png", "svg", "pdf"}) {
