@@ -11,7 +11,8 @@ hominglab_add_library(hl_gui_app
     load_jobs.cpp
     main_window.cpp
     main_window_menus.cpp
-    main_window_panels.cpp
+    main_window_docks.cpp
+    panel_router.cpp
     playback_dialog.cpp
     recent_datasets.cpp
     saved_run.cpp

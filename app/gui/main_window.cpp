@@ -21,6 +21,7 @@
 #include "dataset_drop.h"
 #include "hominglab/version.h"
 #include "load_jobs.h"
+#include "panel_router.h"
 #include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
 #include "widgets/map_view.h"
@@ -82,6 +83,8 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
       options_panel_(new OptionsPanel),
       playback_controls_(new PlaybackControls),
       workbench_(new Workbench([this] { return validOptions(); }, cachePath(options_.cache_path), this)),
+      router_(new PanelRouter({dataset_panel_, matches_, results_, map_, view3d_, options_panel_, playback_controls_},
+                              workbench_, this)),
       cancel_(new QToolButton),
       status_info_(new QLabel),
       busy_(new QProgressBar) {
@@ -104,7 +107,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   statusBar()->addPermanentWidget(cancel_);
 
   connect(dataset_panel_, &DatasetPanel::snapshotSelected, this, &MainWindow::snapshotChanged);
-  connectWorkbench();
+  connectJobs();
 
   resize(1440, 900);
   if (options_.restore_layout) {
@@ -120,6 +123,8 @@ MainWindow::~MainWindow() {
 }
 
 SnapshotList* MainWindow::snapshotList() const { return dataset_panel_->list(); }
+
+const QString& MainWindow::flagMethod() const { return router_->flagMethod(); }
 
 PlaybackOptions MainWindow::validOptions() {
   // While a field is being edited into an invalid value, work goes on with the last valid set.
@@ -180,7 +185,7 @@ void MainWindow::datasetLoaded(const DatasetJobResult& r, const QString& select_
   rebuildRecentMenu();
   dataset_panel_->setDataset(dataset_);
   workbench_->setDataset(dataset_);
-  clearPanels();
+  router_->clearPanels(dataset_);
   sensors_->clear();
   updateTitleAndStatus();
   emit datasetOpened(dataset_path_);
@@ -194,7 +199,7 @@ void MainWindow::datasetLoaded(const DatasetJobResult& r, const QString& select_
     reportError(tr("Unknown snapshot"), tr("%1: no snapshot with id '%2'").arg(dataset_path_, select_id));
   if (list->currentSnapshot() < 0) list->selectSnapshot(0);
   list->table()->setFocus();  // arrow keys step through the snapshots
-  chooseDefaultPair();
+  router_->chooseDefaultPair(*dataset_);
 }
 
 void MainWindow::closeDataset() {
@@ -203,7 +208,7 @@ void MainWindow::closeDataset() {
   dataset_path_.clear();
   dataset_panel_->setDataset(nullptr);
   workbench_->setDataset(nullptr);
-  clearPanels();
+  router_->clearPanels(nullptr);
   matches_->showMessage(welcomeText());
   sensors_->clear();
   view_->showMessage(welcomeText());

@@ -5,8 +5,8 @@
 // File > Open, File > Open Recent, drag and drop of a folder, or openDataset(). All work runs
 // on worker threads (Workbench, JobRunner); widgets are only touched here, on the GUI thread.
 // Every failure goes to the error sink (a modal dialog unless one is injected) and never
-// ends the program. The docks' wiring is in main_window_panels.cpp, menus and exports in
-// main_window_menus.cpp.
+// ends the program. PanelRouter wires the panels to the workbench; the docks are built in
+// main_window_docks.cpp, menus and exports in main_window_menus.cpp.
 //
 //   hl::gui::MainWindow w;
 //   w.show();
@@ -17,6 +17,7 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
 #include <QThreadPool>
 
 #include "dataset/dataset.h"
@@ -61,6 +62,7 @@ struct MainWindowOptions {
   QString cache_path;             // feature cache file; default FeatureCache::defaultPath(), "-" = none
 };
 
+class PanelRouter;
 class Workbench;
 
 class MainWindow : public QMainWindow {
@@ -90,7 +92,7 @@ class MainWindow : public QMainWindow {
   PlaybackControls* playbackControls() const { return playback_controls_; }
   Workbench* workbench() const { return workbench_; }
   // The method whose flags colour the correspondence lines (the results table's selection).
-  const QString& flagMethod() const { return flag_method_; }
+  const QString& flagMethod() const;
   // Export a view to PNG, SVG or PDF (by suffix); false and an error report on failure.
   bool exportCorrespondences(const QString& path);
   bool exportMap(const QString& path);
@@ -124,13 +126,8 @@ class MainWindow : public QMainWindow {
   void buildRunMenu();
   void buildDocks();
   QDockWidget* addDock(QWidget* widget, const QString& title, const char* name, Qt::DockWidgetArea area);
-  void connectWorkbench();
-  void clearPanels();
-  void chooseDefaultPair();
-  void showPair(const PairJob& pair);
-  void showResults();
-  void showVectors();
-  void showPlayback(const PlaybackJob& job);
+  void connectJobs();
+  void raiseDocks(const QStringList& object_names);
   void startPlaybackDialog();
   void chooseRunToOpen();
   void chooseRunToSave();
@@ -161,7 +158,7 @@ class MainWindow : public QMainWindow {
   OptionsPanel* options_panel_;
   PlaybackControls* playback_controls_;
   Workbench* workbench_;
-  QString flag_method_;
+  PanelRouter* router_;
   PlaybackOptions last_valid_options_;
   QToolButton* cancel_;
   QMenu* recent_menu_ = nullptr;

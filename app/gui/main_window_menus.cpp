@@ -15,6 +15,7 @@
 #include "homing/registry.h"
 #include "hominglab/version.h"
 #include "main_window.h"
+#include "panel_router.h"
 #include "playback_dialog.h"
 #include "widgets/correspondence_view.h"
 #include "widgets/map_view.h"
@@ -87,7 +88,8 @@ void MainWindow::buildRunMenu() {
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->addAction(tr("Recompute &Matches"), QKeySequence(tr("Ctrl+M")), workbench_, &Workbench::recomputeMatches);
   run->addAction(tr("Compute Vector &Field"), QKeySequence(tr("Ctrl+F")), this, [this] {
-    computeField(flag_method_.isEmpty() ? QString::fromStdString(options_panel_->options().method) : flag_method_);
+    const QString flagged = router_->flagMethod();
+    computeField(flagged.isEmpty() ? QString::fromStdString(options_panel_->options().method) : flagged);
   });
   run->addAction(tr("&Playback…"), QKeySequence(tr("Ctrl+P")), this, &MainWindow::startPlaybackDialog);
   // The results table's rows: every registered method, or the ones ticked here.

@@ -51,6 +51,9 @@ hominglab_add_test(gui_workbench_test
   LABELS gui
   ENV QT_QPA_PLATFORM=offscreen HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots
   TIMEOUT 900)
+# Its event-loop latency probe measures the GUI thread beside the field's own workers, not
+# beside other test programs competing for the same two cores.
+set_tests_properties(gui_workbench_test PROPERTIES RUN_SERIAL TRUE)
 
 # The executable end to end (its own process, so it runs the real main()).
 if(TARGET hominglab-cli)

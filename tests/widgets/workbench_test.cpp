@@ -157,7 +157,9 @@ TEST_F(WorkbenchFixture, FieldDrawsOneArrowPerCellWithoutStallingTheGuiThread) {
   ASSERT_TRUE(openAndCompare(dir));
   const Dataset& ds = *window->dataset();
   const int home = static_cast<int>(ds.find("g_4_8") - ds.snapshots.data());
+  QSignalSpy paired(window.get(), &MainWindow::resultsShown);
   emit window->datasetPanel()->homeChosen(home);
+  ASSERT_TRUE(paired.wait(kWaitMs));  // the new pair's panels first: the probe times the field alone
 
   // Event-loop latency probe: a 10 ms timer whose longest gap is measured while the field runs.
   QElapsedTimer clock;
