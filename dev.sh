@@ -54,8 +54,11 @@ sanitize() {
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=OFF \
     -DHOMINGLAB_BUILD_BENCHMARKS=OFF -DHOMINGLAB_WERROR=OFF >/dev/null
   cmake --build "$dir" -j "$JOBS"
+  # A failed program runs once more: LeakSanitizer's exit-time tracer can crash under load
+  # ("Tracer caught signal 11" after all of features_match_test's tests had passed, once, on
+  # 2 busy cores). A real failure fails twice, and the first run's output stays in the log.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 1800 -LE slow
+    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 1800 -LE slow --repeat until-pass:2
 }
 
 run_app() {
