@@ -348,6 +348,16 @@ TEST_F(WorkbenchFixture, BrokenDatasetGivesAnErrorNamingTheFile) {
   EXPECT_EQ(window->dataset(), nullptr);
 }
 
+TEST_F(WorkbenchFixture, ABrokenSavedRunGivesAnErrorNamingTheFile) {
+  test::writeText(tmp.path() / "run" / "trajectory.csv", "step,x_m\n0,abc\n");
+  QSignalSpy reported(window.get(), &MainWindow::errorReported);
+  window->workbench()->openRun(q(tmp.path() / "run"));
+  ASSERT_TRUE(reported.wait(kWaitMs));
+  const QString all = errors.join("\n");
+  EXPECT_TRUE(all.contains("trajectory.csv") || all.contains("run.json")) << all.toStdString();
+  EXPECT_EQ(window->workbench()->playback(), nullptr);
+}
+
 TEST(HelpTest, EveryMethodHasItsPaper) {
   std::vector<std::string> documented;
   for (const auto& m : methodReferences()) documented.emplace_back(m.name);
