@@ -118,8 +118,9 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
   FeatureFlags features;
   auto* pos = app.add_option("DATASET", dataset, "grid database folder (or --dataset)");
   auto* ds_opt = app.add_option("--dataset", dataset_opt, "grid database folder");
-  auto* world_opt = app.add_option("--world", world_name, "synthetic world: lab, clutter, field or room-grid")
-                        ->check(CLI::IsMember(worldNames()));
+  auto* world_opt =
+      app.add_option("--world", world_name, "synthetic world: lab, clutter, clutter-lab, field or room-grid")
+          ->check(CLI::IsMember(worldNames()));
   world_opt->excludes(pos)->excludes(ds_opt);
   ds_opt->excludes(pos);
   app.add_option("--home", home_text,
@@ -153,6 +154,8 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
       ->capture_default_str();
   app.add_option("--max-step", po.max_step, "m, longest single drive")->capture_default_str();
   app.add_option("--sonar-step", po.sonar_step, "m, RHSV's short steps between sonar readings")->capture_default_str();
+  app.add_option("--reach-radius", po.reach_radius, "m, the run reached home when it stops within this of home")
+      ->capture_default_str();
   app.add_option("--relative-stop", po.relative_stop, "goedeme-ekf: stop when this share of the first estimate is left")
       ->capture_default_str();
   app.add_flag("--track", po.track, "track the start's matches by KLT instead of matching every view");
@@ -258,6 +261,7 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
                                 {"max_step_m", po.max_step},
                                 {"sonar_step_m", po.sonar_step},
                                 {"relative_stop", po.relative_stop},
+                                {"reach_radius", po.reach_radius},
                                 {"track", po.track},
                                 {"stop_on_collision", po.stop_on_collision},
                                 {"turn_noise", po.motion.turn_sigma},
@@ -275,7 +279,7 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
     double total = 0;
     for (const auto& s : run.steps) total += s.seconds;
     const double start_error = std::hypot(start.x - home_pose.x, start.y - home_pose.y);
-    io.out << "playback " << method << " in " << run.environment << ": " << run.stop_reason << " after "
+    io.out << "playback " << method << " in " << run.environment << ": " << outcomeText(run) << " after "
            << run.steps.size() << " steps\n"
            << "  final error " << fixed(run.final_error, 3) << " m (start " << fixed(start_error, 3) << " m), path "
            << fixed(run.path_length, 3) << " m, collisions " << run.collisions << "\n"

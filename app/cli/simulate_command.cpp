@@ -60,7 +60,7 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
   double heading_deg = 0, roll_deg = 0, pitch_deg = 0, imu_noise = 0, compass_noise = 0, sonar_noise = 0;
   std::vector<std::string> homes, route, poses;
   bool force = false, quiet = false, grey = false, no_depth = false;
-  app.add_option("--world", world_name, "lab, clutter, field or room-grid")->capture_default_str();
+  app.add_option("--world", world_name, "lab, clutter, clutter-lab, field or room-grid")->capture_default_str();
   app.add_option("--out,-o", out, "output dataset folder")->required();
   app.add_option("--name", name, "dataset name (default: the output folder's name)");
   app.add_option("--views", views_text, "comma-separated: strip, pano, rgbd, omni")->capture_default_str();

@@ -169,7 +169,7 @@ void PanelRouter::showPlayback(const PlaybackJob& job) {
     p_.playback->setStep(0);
   }
   p_.playback->setLabel(
-      QString::fromStdString(job.run->method + " in " + job.run->environment + " — " + job.run->stop_reason));
+      QString::fromStdString(job.run->method + " in " + job.run->environment + " — " + outcomeText(*job.run)));
   emit raiseDocks({"playbackDock", "mapDock"});
 }
 

@@ -57,7 +57,7 @@ ViewSpec worldViewSpec(const std::string& kind, const std::string& size = {});
 inline constexpr unsigned long long kHomeNoiseStream = 0x686f6d65;  // "home"
 
 struct PlaybackRequest {
-  std::string world;  // a synthetic world (lab, clutter, field, room-grid); "" = the open dataset
+  std::string world;  // a synthetic world (worldNames()); "" = the open dataset
   unsigned long long world_seed = 1;
   std::string view = "strip";  // world: strip, pano or rgbd
   Pose home, start;            // world: poses; dataset: start only (home is home_id's ground truth)

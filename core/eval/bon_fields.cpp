@@ -230,7 +230,7 @@ std::vector<BonSetting> bonFieldsSettings(const BonFieldsOptions& o) {
   requireValid(o);
   std::vector<BonSetting> settings;
   for (const auto& name : o.sweeps)
-    for (auto& s : bonSweep(name, o.sim)) settings.push_back(std::move(s));
+    for (auto& s : bonSweep(name, o.sim, o.compass_reading)) settings.push_back(std::move(s));
   return settings;
 }
 

@@ -47,11 +47,12 @@ struct BonFieldsOptions {
   int predsearch_trials = 20;  // of those, how many also run the PredSearchEDA variants (~150x slower)
   std::uint64_t seed = 2002;   // base seed of all simulations
   int threads = 0;             // worker threads (0 = all cores); results do not depend on it
-  std::vector<std::string> methods = bonMethodNames();  // among bonMethodNames()
-  std::vector<std::string> sweeps = bonSweepNames();    // among bonSweepNames()
-  BonSimOptions sim;                                    // geometry: landmarks at 5-20 m, 10 x 10 m grid at 0.2 m
-  ImpliedTargetOptions target;                          // how the implied target is found
-  HomingOptions homing;                                 // the methods' options (the papers' values)
+  std::vector<std::string> methods = bonMethodNames();        // among bonMethodNames()
+  std::vector<std::string> sweeps = bonSweepNames();          // among bonSweepNames()
+  CompassReading compass_reading = CompassReading::Variance;  // the paper's compass numbers: variance or sd
+  BonSimOptions sim;                                          // geometry: landmarks at 5-20 m, 10 x 10 m grid at 0.2 m
+  ImpliedTargetOptions target;                                // how the implied target is found
+  HomingOptions homing;                                       // the methods' options (the papers' values)
   bool timings = true;        // false: every time is written as 0, so runs give identical bytes
   std::string check() const;  // empty if valid, else what is wrong
 };

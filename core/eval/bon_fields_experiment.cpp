@@ -26,6 +26,9 @@ BonFieldsOptions bonFieldsOptions(const ExperimentArgs& a) {
   o.threads = a.threads;
   o.methods = a.list("methods");
   o.sweeps = a.list("sweeps");
+  const auto reading = compassReadingFromString(a.text("compass-reading"));
+  if (!reading) throw std::invalid_argument("--compass-reading must be variance or sd");
+  o.compass_reading = *reading;
   o.sim.grid_step = a.number("grid-step", 1e-3, 1e3);
   o.target.return_radius = a.number("return-radius", 1e-6, 1e6);
   o.timings = !a.flag("no-timings");
@@ -45,6 +48,8 @@ Experiment bonFieldsExperiment() {
       {"seed", std::to_string(d.seed), "base seed of every simulation", false},
       {"methods", joined(d.methods), "comma-separated, among " + joined(bonMethodNames()), false},
       {"sweeps", joined(d.sweeps), "comma-separated, among " + joined(bonSweepNames()), false},
+      {"compass-reading", toString(d.compass_reading),
+       "the paper's compass noise numbers: variance (square degrees, as printed) or sd (degrees)", false},
       {"grid-step", formatShort(d.sim.grid_step),
        "m, grid resolution over the 10 x 10 m area (seed 002: 0.2, i.e. 51 x 51 cells)", false},
       {"return-radius", formatShort(d.target.return_radius),

@@ -34,15 +34,18 @@ Json summaryJson(const std::optional<Summary>& s) {
 std::string axisLabel(const std::string& variable) {
   if (variable == "landmarks") return "number of landmarks";
   if (variable == "compass_sd_deg") return "compass noise standard deviation (deg)";
+  if (variable == "compass_variance_deg2") return "compass noise variance (deg^2)";
   if (variable == "wrong_percent") return "wrong correspondences (%)";
   return variable;
 }
 
-std::string sweepTitle(const std::string& sweep) {
+std::string sweepTitle(const std::string& sweep, CompassReading reading) {
   if (sweep == "landmarks") return "no compass error, correct matches";
   if (sweep == "compass") return "25 landmarks, correct matches";
   if (sweep == "wrong") return "25 landmarks, no compass error";
-  if (sweep == "wrong-compass10") return "25 landmarks, 10 deg compass noise";
+  if (sweep == "wrong-compass10")
+    return reading == CompassReading::Sd ? "25 landmarks, compass noise sd 10 deg"
+                                         : "25 landmarks, compass noise variance 10 deg^2 (sd 3.2 deg)";
   return sweep;
 }
 
@@ -157,6 +160,7 @@ std::string bonFieldsJson(const BonFieldsResult& r) {
                   {"predsearch_trials", o.predsearch_trials},
                   {"methods", o.methods},
                   {"sweeps", o.sweeps},
+                  {"compass_reading", toString(o.compass_reading)},
                   {"sim",
                    {{"landmark_distance_m", {o.sim.min_distance, o.sim.max_distance}},
                     {"grid_size_m", o.sim.grid_size},
@@ -212,11 +216,14 @@ std::vector<ExperimentFile> bonFieldsFigures(const BonFieldsResult& r, const Bon
   const std::string y = "average angular difference (deg)";
   std::vector<LinePlot> targets;
   for (const auto& sweep : r.options.sweeps) {
-    const LinePlot pair = sweepPlot(r, sweep, &BonRow::pair_deg, "pairwise: " + sweepTitle(sweep), y);
-    const LinePlot ideal = sweepPlot(r, sweep, &BonRow::ideal_deg, "vs ideal: " + sweepTitle(sweep), y);
+    const LinePlot pair =
+        sweepPlot(r, sweep, &BonRow::pair_deg, "pairwise: " + sweepTitle(sweep, r.options.compass_reading), y);
+    const LinePlot ideal =
+        sweepPlot(r, sweep, &BonRow::ideal_deg, "vs ideal: " + sweepTitle(sweep, r.options.compass_reading), y);
     files.push_back({"bon-fields-" + sweep + ".svg", linePlotsSvg({pair, ideal}, 1)});
-    targets.push_back(
-        sweepPlot(r, sweep, &BonRow::target_m, "implied target: " + sweepTitle(sweep), "distance to home (m)"));
+    targets.push_back(sweepPlot(r, sweep, &BonRow::target_m,
+                                "implied target: " + sweepTitle(sweep, r.options.compass_reading),
+                                "distance to home (m)"));
   }
   files.push_back({"bon-fields-target.svg", linePlotsSvg(targets, 2)});
 

@@ -1,5 +1,6 @@
 #include "eval/bon_sweeps.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "eval/number_format.h"
@@ -9,23 +10,36 @@ namespace hl {
 
 std::vector<std::string> bonSweepNames() { return {"landmarks", "compass", "wrong", "wrong-compass10"}; }
 
-std::vector<BonSetting> bonSweep(const std::string& name, const BonSimOptions& base) {
+std::string toString(CompassReading r) { return r == CompassReading::Sd ? "sd" : "variance"; }
+
+std::optional<CompassReading> compassReadingFromString(const std::string& s) {
+  if (s == "variance") return CompassReading::Variance;
+  if (s == "sd") return CompassReading::Sd;
+  return std::nullopt;
+}
+
+double compassSigma(double value, CompassReading r) {
+  return deg2rad(r == CompassReading::Sd ? value : std::sqrt(value));
+}
+
+std::vector<BonSetting> bonSweep(const std::string& name, const BonSimOptions& base, CompassReading reading) {
   std::vector<BonSetting> out;
-  auto add = [&](const char* variable, double value, int landmarks, double compass_deg, double wrong_percent) {
+  const char* compass_variable = reading == CompassReading::Sd ? "compass_sd_deg" : "compass_variance_deg2";
+  auto add = [&](const char* variable, double value, int landmarks, double compass, double wrong_percent) {
     BonSetting s;
     s.sweep = name;
     s.variable = variable;
     s.value = value;
     s.sim = base;
     s.sim.landmarks = landmarks;
-    s.sim.compass_sigma = deg2rad(compass_deg);
+    s.sim.compass_sigma = compassSigma(compass, reading);
     s.sim.wrong_fraction = wrong_percent / 100.0;
     out.push_back(s);
   };
   if (name == "landmarks") {
     for (int n : {5, 10, 25, 50, 75, 100}) add("landmarks", n, n, 0, 0);
   } else if (name == "compass") {
-    for (double sd : {0, 2, 4, 7, 10, 13, 16}) add("compass_sd_deg", sd, 25, sd, 0);
+    for (double c : {0, 2, 4, 7, 10, 13, 16}) add(compass_variable, c, 25, c, 0);
   } else if (name == "wrong" || name == "wrong-compass10") {
     const double compass = name == "wrong" ? 0.0 : 10.0;
     for (double w : {0, 10, 15, 20, 25, 30, 40, 50}) add("wrong_percent", w, 25, compass, w);

@@ -106,6 +106,9 @@ ConditionStats conditionStats(const std::vector<TrialRow>& rows, const std::stri
   }
   s.error_mm = summarize(errors);
   s.error_variance_mm2 = variance(errors);
+  if (!errors.empty())
+    s.error_variance_over_n_mm2 =
+        s.error_variance_mm2 * static_cast<double>(errors.size() - 1) / static_cast<double>(errors.size());
   for (const auto& c : trialTimingColumns()) s.timing_ms[c] = summarize(times[c]);
   return s;
 }
@@ -121,15 +124,25 @@ std::optional<WelchResult> compareConditions(const std::vector<TrialRow>& rows, 
   return welchTTest(a, b);
 }
 
-std::string closedLoopJson(const ClosedLoopSpec& s, const ExperimentArgs& a, const std::vector<TrialRow>& rows) {
-  Json j;
-  j["experiment"] = s.experiment;
-  j["source"] = s.source;
-  j["program"] = "hominglab";
-  j["version"] = kVersion;
-  j["seed"] = a.integer("seed", 0, std::numeric_limits<long long>::max());
-  j["options"] = Json::parse(argsJson(a));
-  j["world"] = s.world;
+namespace {
+
+// The trials numbered below n (every condition's first n).
+std::vector<TrialRow> firstTrials(const std::vector<TrialRow>& rows, int n) {
+  std::vector<TrialRow> out;
+  for (const auto& r : rows)
+    if (r.trial < n) out.push_back(r);
+  return out;
+}
+
+// Whether the report also covers the paper's trial count: some condition ran more trials.
+bool reportsPaperTrials(const ClosedLoopSpec& s, const std::vector<TrialRow>& rows) {
+  if (s.paper_trials <= 0) return false;
+  for (const auto& r : rows)
+    if (r.trial >= s.paper_trials) return true;
+  return false;
+}
+
+Json summariesJson(const ClosedLoopSpec& s, const std::vector<TrialRow>& rows) {
   Json sums = Json::object();
   for (const auto& c : s.conditions) {
     const ConditionStats st = conditionStats(rows, c);
@@ -143,6 +156,7 @@ std::string closedLoopJson(const ClosedLoopSpec& s, const ExperimentArgs& a, con
                {"trials", st.trials},
                {"error_mm", summaryJson(st.error_mm)},
                {"error_variance_mm2", st.error_variance_mm2},
+               {"error_variance_over_n_mm2", st.error_variance_over_n_mm2},
                {"collided_trials", st.collided_trials},
                {"collisions", st.collisions},
                {"reached", st.reached},
@@ -152,7 +166,10 @@ std::string closedLoopJson(const ClosedLoopSpec& s, const ExperimentArgs& a, con
                {"stop_reasons", reasons},
                {"timing_ms", t}};
   }
-  j["summaries"] = sums;
+  return sums;
+}
+
+Json testsJson(const ClosedLoopSpec& s, const std::vector<TrialRow>& rows) {
   Json tests = Json::array();
   for (const auto& c : s.comparisons) {
     const auto w = compareConditions(rows, c);
@@ -164,7 +181,27 @@ std::string closedLoopJson(const ClosedLoopSpec& s, const ExperimentArgs& a, con
                      {"p", w ? Json(w->p) : Json(nullptr)},
                      {"paper_p", optionalJson(c.paper_p)}});
   }
-  j["tests"] = tests;
+  return tests;
+}
+
+}  // namespace
+
+std::string closedLoopJson(const ClosedLoopSpec& s, const ExperimentArgs& a, const std::vector<TrialRow>& rows) {
+  Json j;
+  j["experiment"] = s.experiment;
+  j["source"] = s.source;
+  j["program"] = "hominglab";
+  j["version"] = kVersion;
+  j["seed"] = a.integer("seed", 0, std::numeric_limits<long long>::max());
+  j["options"] = Json::parse(argsJson(a));
+  j["world"] = s.world;
+  j["summaries"] = summariesJson(s, rows);
+  j["tests"] = testsJson(s, rows);
+  if (reportsPaperTrials(s, rows)) {
+    const std::vector<TrialRow> first = firstTrials(rows, s.paper_trials);
+    j["paper_trials"] = {
+        {"trials", s.paper_trials}, {"summaries", summariesJson(s, first)}, {"tests", testsJson(s, first)}};
+  }
   Json paper = Json::object();
   Json conds = Json::object();
   for (const auto& p : s.paper)
@@ -172,26 +209,30 @@ std::string closedLoopJson(const ClosedLoopSpec& s, const ExperimentArgs& a, con
                           {"variance_error_mm2", optionalJson(p.variance_error_mm2)}};
   paper["source"] = s.source;
   paper["conditions"] = conds;
+  paper["variance"] = "divided by n (the paper's Welch p-values reproduce from its table only so)";
   paper["finding"] = s.paper_finding;
   j["paper"] = paper;
   return j.dump(2) + "\n";
 }
 
-std::string closedLoopSummary(const ClosedLoopSpec& s, const std::vector<TrialRow>& rows) {
-  std::ostringstream o;
-  o << s.experiment << " (" << s.source << "), world " << s.world << "\n";
-  o << padded("condition", 17) << padded("trials", 8) << padded("mean mm", 10) << padded("var mm^2", 12)
-    << padded("paper mm", 10) << padded("paper mm^2", 12) << padded("collided", 10) << padded("reached", 9)
-    << padded("steps", 7) << "stops\n";
+namespace {
+
+void summaryTable(std::ostringstream& o, const ClosedLoopSpec& s, const std::vector<TrialRow>& rows) {
+  size_t width = 17;
+  for (const auto& c : s.conditions) width = std::max(width, c.size() + 2);
+  o << padded("condition", width) << padded("trials", 8) << padded("mean mm", 10) << padded("var/n mm^2", 12)
+    << padded("s^2 mm^2", 12) << padded("paper mm", 10) << padded("paper mm^2", 12) << padded("collided", 10)
+    << padded("reached", 9) << padded("steps", 7) << "stops\n";
   for (const auto& c : s.conditions) {
     const ConditionStats st = conditionStats(rows, c);
     const PaperCondition* p = paperOf(s, c);
     std::string stops;
     for (const auto& [reason, n] : st.stop_reasons)
       stops += (stops.empty() ? "" : " ") + reason + ":" + std::to_string(n);
-    o << padded(c, 17) << padded(std::to_string(st.trials), 8)
+    o << padded(c, width) << padded(std::to_string(st.trials), 8)
       << padded(cell(st.error_mm ? std::optional<double>(st.error_mm->mean) : std::nullopt, 0), 10)
-      << padded(formatFixed(st.error_variance_mm2, 0), 12) << padded(cell(p ? p->mean_error_mm : std::nullopt, 0), 10)
+      << padded(formatFixed(st.error_variance_over_n_mm2, 0), 12) << padded(formatFixed(st.error_variance_mm2, 0), 12)
+      << padded(cell(p ? p->mean_error_mm : std::nullopt, 0), 10)
       << padded(cell(p ? p->variance_error_mm2 : std::nullopt, 0), 12) << padded(std::to_string(st.collided_trials), 10)
       << padded(std::to_string(st.reached), 9) << padded(formatFixed(st.mean_steps, 1), 7) << stops << "\n";
   }
@@ -200,6 +241,19 @@ std::string closedLoopSummary(const ClosedLoopSpec& s, const std::vector<TrialRo
     o << "Welch " << c.metric << " " << c.a << " vs " << c.b << ": p " << pText(w ? std::optional(w->p) : std::nullopt)
       << " (paper " << pText(c.paper_p) << ")\n";
   }
+}
+
+}  // namespace
+
+std::string closedLoopSummary(const ClosedLoopSpec& s, const std::vector<TrialRow>& rows) {
+  std::ostringstream o;
+  o << s.experiment << " (" << s.source << "), world " << s.world << "\n";
+  summaryTable(o, s, rows);
+  if (reportsPaperTrials(s, rows)) {
+    o << "the first " << s.paper_trials << " trials of each condition (the paper's count):\n";
+    summaryTable(o, s, firstTrials(rows, s.paper_trials));
+  }
+  o << "var/n: variance divided by n, as the paper's tables (its p-values reproduce only so); s^2: sample variance\n";
   if (!s.paper_finding.empty()) o << "paper: " << s.paper_finding << "\n";
   return o.str();
 }

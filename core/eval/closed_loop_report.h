@@ -1,8 +1,9 @@
 #pragma once
 // The report of a closed-loop experiment (rhsv-tilt, rhsv-clutter, omni-structure) from
 // its trial rows: per condition the homing error's mean and variance (mm, mm^2, the units
-// of seed 000's tables), collisions, arrivals and times; Welch's t-tests between named
-// conditions; the paper's numbers beside ours in the JSON, the terminal table and a bar
+// of Fang & Lyons' tables; the variance both as a sample variance and divided by n as
+// theirs), and with ClosedLoopSpec::paper_trials the same for the first trials alone; collisions, arrivals and times;
+// Welch's t-tests between named conditions; the paper's numbers beside ours in the JSON, the terminal table and a bar
 // figure; one track figure per condition.
 //
 //   hl::ClosedLoopSpec s;  s.experiment = "rhsv-clutter";  s.conditions = {"hsv", "rhsv"};
@@ -46,14 +47,17 @@ struct ClosedLoopSpec {
   std::vector<PaperCondition> paper;
   std::string paper_finding;  // one line, the paper's claim to check
   std::string world;          // the world the tracks are drawn over
+  int paper_trials = 0;       // > 0: also report the first this many trials (the paper's count)
 };
 
 struct ConditionStats {
   std::string condition, method;
   int trials = 0;
   std::optional<Summary> error_mm;
-  double error_variance_mm2 = 0.0;  // sample variance (n - 1)
-  int collided_trials = 0;          // trials with at least one collision
+  double error_variance_mm2 = 0.0;         // sample variance, divided by n - 1
+  double error_variance_over_n_mm2 = 0.0;  // divided by n: how Fang & Lyons' tables give it (their
+                                           // Welch p-values reproduce from their tables only so)
+  int collided_trials = 0;                 // trials with at least one collision
   int collisions = 0;
   int reached = 0;
   double mean_steps = 0.0, mean_path_length_m = 0.0, mean_matches = 0.0;
@@ -69,7 +73,8 @@ std::optional<WelchResult> compareConditions(const std::vector<TrialRow>& rows, 
 
 // The JSON summary as text: experiment, source, program, version, seed, options (the
 // args), summaries (per condition), tests (the comparisons, ours and the paper's p),
-// paper (per-condition numbers and the finding). Callers may parse and extend it.
+// paper (per-condition numbers and the finding), and with paper_trials "paper_trials"
+// (trials, summaries, tests over the first trials). Callers may parse and extend it.
 std::string closedLoopJson(const ClosedLoopSpec& s, const ExperimentArgs& a, const std::vector<TrialRow>& rows);
 
 // The terminal table: per condition ours beside the paper's, then the tests.

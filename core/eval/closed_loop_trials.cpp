@@ -129,6 +129,7 @@ PlaybackOptions trialPlaybackOptions(const ClosedLoopOptions& o, const std::stri
   p.motion.turn_sigma = o.motion_noise;
   p.motion.drive_sigma = o.motion_noise;
   p.seed = trialSeed(o, trial);
+  p.reach_radius = o.reach_radius;
   if (const std::string e = p.check(); !e.empty()) throw std::invalid_argument("playback options: " + e);
   return p;
 }
@@ -161,7 +162,7 @@ TrialRow trialRow(const std::string& condition, int trial, const PlaybackRun& ru
   r.path_length_m = run.path_length;
   r.collisions = run.collisions;
   r.stop_reason = run.stop_reason;
-  r.reached = run.final_error < reach_radius;
+  r.reached = run.final_error <= reach_radius;
   double matches = 0.0;
   for (const auto& s : run.steps) {
     matches += s.matches;

@@ -203,6 +203,11 @@ PlaybackRun readPlaybackRun(const std::filesystem::path& dir) {
   if (collisions < 0 || collisions > 1000000000) j.fail("collisions", "must be a count >= 0");
   run.collisions = static_cast<int>(collisions);
   run.stop_reason = j.str("stop_reason");
+  run.reach_radius = j.number(j.root, "", "reach_radius_m");
+  if (!(run.reach_radius > 0)) j.fail("reach_radius_m", "must be positive");
+  const Json& reached = j.at(j.root, "", "reached_home");
+  if (!reached.is_boolean()) j.fail("reached_home", "expected true or false");
+  run.reached = reached.get<bool>();
   run.initial_seconds = j.number(j.root, "", "initial_ms") * 1e-3;
 
   run.steps = readSteps(dir / "trajectory.csv", run.start);

@@ -1,5 +1,6 @@
 #include "eval/rhsv_experiments.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,8 +19,14 @@ const char* kStripHelp = "WxH of each of the 5 stereo strip sub-images (seed 000
 
 ClosedLoopOptions tiltDefaults() {
   ClosedLoopOptions o;
+  o.trials = 30;  // the paper's 10 have little power against an effect of this size; its 10 are reported too
   o.max_steps = 30;
   return o;
+}
+
+bool anyStart(const std::string& condition) { return condition.ends_with("-any"); }
+std::string baseCondition(const std::string& condition) {
+  return anyStart(condition) ? condition.substr(0, condition.size() - 4) : condition;
 }
 
 ClosedLoopOptions clutterDefaults() {
@@ -33,31 +40,43 @@ ViewSpec stripSpec(const ClosedLoopOptions& o) { return simStripSpec(o.view_widt
 ClosedLoopSpec tiltSpec(const RhsvTiltOptions& o) {
   ClosedLoopSpec s;
   s.experiment = "rhsv-tilt";
-  s.source = "seed 000 Table 4.2";
+  s.source = "Fang & Lyons Table 4.2";
   s.world = "lab";
-  s.conditions = rhsvTiltConditions();
+  s.conditions = rhsvTiltConditions(o);
+  s.paper_trials = 10;
   const std::string roll = formatShort(rad2deg(o.roll), 2) + " deg";
-  s.labels = {{"hsv-level", "HSV, level home view"},
-              {"hsv-rolled", "HSV, home view rolled " + roll},
-              {"rhsv-rolled", "RHSV, home view rolled " + roll}};
-  s.comparisons = {{"hsv-level", "hsv-rolled", "error_mm", 0.005185},
-                   {"hsv-rolled", "rhsv-rolled", "error_mm", 0.028355}};
-  s.paper = {{"hsv-level", 562.0, 51596.0}, {"hsv-rolled", 1558.0, 666856.0}, {"rhsv-rolled", 763.0, 310788.0}};
+  for (const std::string suffix : {"", "-any"}) {
+    const std::string starts = suffix.empty() ? ", start near home's axis" : ", start anywhere";
+    s.labels["hsv-level" + suffix] = "HSV, level home view" + starts;
+    s.labels["hsv-rolled" + suffix] = "HSV, home view rolled " + roll + starts;
+    s.labels["rhsv-rolled" + suffix] = "RHSV, home view rolled " + roll + starts;
+    s.comparisons.push_back({"hsv-level" + suffix, "hsv-rolled" + suffix, "error_mm", 0.005185});
+    s.comparisons.push_back({"hsv-rolled" + suffix, "rhsv-rolled" + suffix, "error_mm", 0.028355});
+    s.paper.push_back({"hsv-level" + suffix, 562.0, 51596.0});
+    s.paper.push_back({"hsv-rolled" + suffix, 1558.0, 666856.0});
+    s.paper.push_back({"rhsv-rolled" + suffix, 763.0, 310788.0});
+  }
+  std::erase_if(s.comparisons, [&](const ClosedLoopComparison& c) {
+    return std::find(s.conditions.begin(), s.conditions.end(), c.a) == s.conditions.end();
+  });
   s.paper_finding =
       "a home view rolled 20 deg hurts HSV (1558 vs 562 mm mean error, p 0.005185); RHSV recovers much of it "
       "(763 mm, p 0.028355 against HSV rolled)";
   return s;
 }
 
-ClosedLoopSpec clutterSpec() {
+ClosedLoopSpec clutterSpec(const RhsvClutterOptions& o) {
   ClosedLoopSpec s;
   s.experiment = "rhsv-clutter";
-  s.source = "seed 000 Table 4.3";
-  s.world = "clutter";
+  s.source = "Fang & Lyons Table 4.3";
+  s.world = o.world;
   s.conditions = rhsvClutterConditions();
-  s.labels = {{"hsv", "HSV through the barriers"}, {"rhsv", "RHSV (sonar avoidance) through the barriers"}};
-  s.comparisons = {{"hsv", "rhsv", "error_mm", 0.000171}};
-  s.paper = {{"hsv", 1918.0, 455625.0}, {"rhsv", 427.0, 42436.0}};
+  s.paper_trials = 10;
+  s.labels = {{"hsv", "HSV through the screens"},
+              {"rhsv", "RHSV, the paper's angular sonar clearance"},
+              {"rhsv-body", "RHSV, sonar clearance by the robot's radius (VFH+)"}};
+  s.comparisons = {{"hsv", "rhsv", "error_mm", 0.000171}, {"hsv", "rhsv-body", "error_mm", 0.000171}};
+  s.paper = {{"hsv", 1918.0, 455625.0}, {"rhsv", 427.0, 42436.0}, {"rhsv-body", 427.0, 42436.0}};
   s.paper_finding =
       "HSV 1918 mm vs RHSV 427 mm mean error (p 0.000171); HSV often collides with a barrier (very few HSV trials "
       "reach home), every RHSV trial reaches home without a collision";
@@ -68,8 +87,13 @@ double headingIn(Rng& rng, double centre, double spread) { return wrap(centre + 
 
 }  // namespace
 
-std::vector<std::string> rhsvTiltConditions() { return {"hsv-level", "hsv-rolled", "rhsv-rolled"}; }
-std::vector<std::string> rhsvClutterConditions() { return {"hsv", "rhsv"}; }
+std::vector<std::string> rhsvTiltConditions(const RhsvTiltOptions& o) {
+  std::vector<std::string> c;
+  if (o.starts != "any") c.insert(c.end(), {"hsv-level", "hsv-rolled", "rhsv-rolled"});
+  if (o.starts != "axis") c.insert(c.end(), {"hsv-level-any", "hsv-rolled-any", "rhsv-rolled-any"});
+  return c;
+}
+std::vector<std::string> rhsvClutterConditions() { return {"hsv", "rhsv", "rhsv-body"}; }
 
 std::string RhsvTiltOptions::check() const {
   if (const std::string e = base.check(); !e.empty()) return e;
@@ -77,12 +101,14 @@ std::string RhsvTiltOptions::check() const {
   if (!(min_start_distance >= 0.0 && min_start_distance <= 3.0)) return "min_start_distance must be in [0, 3] m";
   if (!(heading_spread >= 0.0 && heading_spread <= kPi)) return "heading_spread must be in [0, 180] deg";
   if (!(max_lateral >= 0.0 && max_lateral <= 10.0)) return "max_lateral must be in [0, 10] m";
+  if (starts != "axis" && starts != "any" && starts != "both") return "starts must be axis, any or both";
   return "";
 }
 
 std::string RhsvClutterOptions::check() const {
   if (const std::string e = base.check(); !e.empty()) return e;
   if (!(heading_spread >= 0.0 && heading_spread <= kPi)) return "heading_spread must be in [0, 180] deg";
+  if (world != "clutter" && world != "clutter-lab") return "world must be clutter or clutter-lab";
   return "";
 }
 
@@ -93,6 +119,7 @@ RhsvTiltOptions rhsvTiltOptions(const ExperimentArgs& a) {
   o.min_start_distance = a.number("min-start-distance", 0.0, 3.0);
   o.heading_spread = deg2rad(a.number("heading-spread", 0.0, 180.0));
   o.max_lateral = a.number("max-lateral", 0.0, 10.0);
+  o.starts = a.text("starts");
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
   return o;
 }
@@ -101,11 +128,12 @@ RhsvClutterOptions rhsvClutterOptions(const ExperimentArgs& a) {
   RhsvClutterOptions o;
   o.base = closedLoopOptions(a);
   o.heading_spread = deg2rad(a.number("heading-spread", 0.0, 180.0));
+  o.world = a.text("world");
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
   return o;
 }
 
-TrialPoses rhsvTiltPoses(const RhsvTiltOptions& o, int trial) {
+TrialPoses rhsvTiltPoses(const RhsvTiltOptions& o, int trial, bool any_start) {
   Rng rng(hashCombine(trialSeed(o.base, trial), kPoseStream));
   const Eigen::AlignedBox2d home_area(Eigen::Vector2d(-1.2, -1.2), Eigen::Vector2d(1.2, 1.2));
   const Eigen::AlignedBox2d start_area(Eigen::Vector2d(-1.7, -1.7), Eigen::Vector2d(1.7, 1.7));
@@ -116,7 +144,7 @@ TrialPoses rhsvTiltPoses(const RhsvTiltOptions& o, int trial) {
     const Eigen::Vector2d s = uniformIn(rng, start_area);
     if ((s - h).norm() < o.min_start_distance) continue;
     const Eigen::Vector2d across(-std::sin(p.home.heading), std::cos(p.home.heading));
-    if (std::abs((s - h).dot(across)) > o.max_lateral) continue;
+    if (!any_start && std::abs((s - h).dot(across)) > o.max_lateral) continue;
     p.start = Pose{.x = s.x(), .y = s.y(), .heading = headingIn(rng, p.home.heading, o.heading_spread)};
     return p;
   }
@@ -126,7 +154,7 @@ TrialPoses rhsvTiltPoses(const RhsvTiltOptions& o, int trial) {
 
 TrialPoses rhsvClutterPoses(const RhsvClutterOptions& o, int trial) {
   Rng rng(hashCombine(trialSeed(o.base, trial), kPoseStream));
-  const World w = makeClutterWorld(1);
+  const World w = makeWorld(o.world, 1);
   TrialPoses p;
   const Eigen::Vector2d h = uniformIn(rng, w.home_area);
   p.home = Pose{.x = h.x(), .y = h.y(), .heading = headingIn(rng, kPi, o.heading_spread)};
@@ -140,7 +168,9 @@ Experiment rhsvTiltExperiment() {
   d.base = tiltDefaults();
   Experiment e;
   e.name = "rhsv-tilt";
-  e.summary = "seed 000 Table 4.2: HSV level, HSV to a rolled home view, RHSV to a rolled home view (lab world)";
+  e.summary =
+      "Fang & Lyons Table 4.2: HSV level, HSV to a rolled home view, RHSV to a rolled home view (lab world), from "
+      "starts near home's axis and from starts anywhere";
   e.options = closedLoopOptionList(d.base, kStripHelp);
   e.options.push_back(
       {"roll", formatShort(rad2deg(d.roll)), "deg, roll of the robot when the home view is taken", false});
@@ -148,25 +178,29 @@ Experiment rhsvTiltExperiment() {
       {"min-start-distance", formatShort(d.min_start_distance), "m, start at least this far from home", false});
   e.options.push_back({"heading-spread", formatShort(rad2deg(d.heading_spread)),
                        "deg, start heading = home heading + U(-spread, spread)", false});
-  e.options.push_back(
-      {"max-lateral", formatShort(d.max_lateral),
-       "m, the start's offset across the home's heading at most this (10: no limit; HSV stalls from lateral "
-       "offsets)",
-       false});
+  e.options.push_back({"max-lateral", formatShort(d.max_lateral),
+                       "m, near-axis starts: the offset across the home's heading at most this (HSV stalls from "
+                       "lateral offsets)",
+                       false});
+  e.options.push_back({"starts", d.starts,
+                       "axis (within --max-lateral of home's axis), any (the paper's arbitrary starts) or both",
+                       false});
   e.units = [](const ExperimentArgs& a) {
-    return rhsvTiltOptions(a).base.trials * static_cast<int>(rhsvTiltConditions().size());
+    const RhsvTiltOptions o = rhsvTiltOptions(a);
+    return o.base.trials * static_cast<int>(rhsvTiltConditions(o).size());
   };
   e.run_unit = [](const ExperimentArgs& a, int unit, const JobContext& ctx) {
     const RhsvTiltOptions o = rhsvTiltOptions(a);
-    const auto conditions = rhsvTiltConditions();
+    const auto conditions = rhsvTiltConditions(o);
     const auto [c, t] = unitOf("rhsv-tilt", unit, o.base.trials, conditions.size());
-    const TrialPoses p = rhsvTiltPoses(o, t);
+    const std::string& condition = conditions[static_cast<size_t>(c)];
+    const TrialPoses p = rhsvTiltPoses(o, t, anyStart(condition));
     Pose home = p.home;
-    if (conditions[static_cast<size_t>(c)] != "hsv-level") home.tilt.roll = o.roll;
-    const std::string method = conditions[static_cast<size_t>(c)] == "rhsv-rolled" ? "rhsv" : "hsv";
+    if (baseCondition(condition) != "hsv-level") home.tilt.roll = o.roll;
+    const std::string method = baseCondition(condition) == "rhsv-rolled" ? "rhsv" : "hsv";
     const WorldEnvironment env = closedLoopEnvironment("lab", stripSpec(o.base));
-    return trialCsvRow(runTrial(env, conditions[static_cast<size_t>(c)], t, home, p.start,
-                                trialPlaybackOptions(o.base, method, t), o.base.reach_radius, ctx));
+    return trialCsvRow(
+        runTrial(env, condition, t, home, p.start, trialPlaybackOptions(o.base, method, t), o.base.reach_radius, ctx));
   };
   e.report = [](const ExperimentArgs& a, const std::vector<std::string>& rows) {
     const RhsvTiltOptions o = rhsvTiltOptions(a);
@@ -181,10 +215,14 @@ Experiment rhsvClutterExperiment() {
   d.base = clutterDefaults();
   Experiment e;
   e.name = "rhsv-clutter";
-  e.summary = "seed 000 Table 4.3: HSV and RHSV through interleaved barriers (clutter world)";
+  e.summary =
+      "Fang & Lyons Table 4.3: HSV and RHSV (angular and body sonar clearance) through interleaved screens "
+      "(clutter-lab world)";
   e.options = closedLoopOptionList(d.base, kStripHelp);
   e.options.push_back({"heading-spread", formatShort(rad2deg(d.heading_spread)),
                        "deg, home and start headings = west + U(-spread, spread)", false});
+  e.options.push_back({"world", d.world,
+                       "clutter-lab (screens as in the paper's Fig. 6) or clutter (two wall-to-wall barriers)", false});
   e.units = [](const ExperimentArgs& a) {
     return rhsvClutterOptions(a).base.trials * static_cast<int>(rhsvClutterConditions().size());
   };
@@ -193,15 +231,17 @@ Experiment rhsvClutterExperiment() {
     const auto conditions = rhsvClutterConditions();
     const auto [c, t] = unitOf("rhsv-clutter", unit, o.base.trials, conditions.size());
     const TrialPoses p = rhsvClutterPoses(o, t);
-    const std::string& method = conditions[static_cast<size_t>(c)];  // "hsv" or "rhsv"
-    const WorldEnvironment env = closedLoopEnvironment("clutter", stripSpec(o.base));
-    return trialCsvRow(
-        runTrial(env, method, t, p.home, p.start, trialPlaybackOptions(o.base, method, t), o.base.reach_radius, ctx));
+    const std::string& condition = conditions[static_cast<size_t>(c)];
+    const std::string method = condition == "hsv" ? "hsv" : "rhsv";
+    PlaybackOptions po = trialPlaybackOptions(o.base, method, t);
+    if (condition == "rhsv-body") po.homing.rhsv.sonar.clearance = SonarClearance::Body;
+    const WorldEnvironment env = closedLoopEnvironment(o.world, stripSpec(o.base));
+    return trialCsvRow(runTrial(env, condition, t, p.home, p.start, po, o.base.reach_radius, ctx));
   };
   e.report = [](const ExperimentArgs& a, const std::vector<std::string>& rows) {
     const RhsvClutterOptions o = rhsvClutterOptions(a);
-    const WorldEnvironment env = closedLoopEnvironment("clutter", stripSpec(o.base));
-    return closedLoopReport(clutterSpec(), a, rows, env);
+    const WorldEnvironment env = closedLoopEnvironment(o.world, stripSpec(o.base));
+    return closedLoopReport(clutterSpec(o), a, rows, env);
   };
   return e;
 }

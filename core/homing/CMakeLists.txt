@@ -29,7 +29,8 @@ hominglab_add_library(hl_homing
 
 # Built-in presets (resources/presets/*.yaml) compiled in, so `--preset table-4.1` works
 # from any folder; editing a preset re-runs CMake.
-set(HL_PRESET_FILES ${HOMINGLAB_SOURCE_ROOT}/resources/presets/table-4.1.yaml)
+set(HL_PRESET_FILES ${HOMINGLAB_SOURCE_ROOT}/resources/presets/table-4.1.yaml
+                    ${HOMINGLAB_SOURCE_ROOT}/resources/presets/table-4.1-printed.yaml)
 set(HL_PRESET_ENTRIES "")
 foreach(f ${HL_PRESET_FILES})
   get_filename_component(n ${f} NAME_WLE)

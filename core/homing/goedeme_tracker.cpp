@@ -102,7 +102,7 @@ HomingVector GoedemeTracker::current() const {
   const Eigen::Vector3d p = map_.pose();
   const Eigen::Vector2d r = goal_.position() - p.head<2>();
   HomingVector v;
-  v.direction = std::atan2(r.y(), r.x()) - p.z();
+  v.direction = wrap(std::atan2(r.y(), r.x()) - p.z());  // map-frame bearing less the heading: wrap it
   v.heading_change = wrap(goal_.heading() - p.z());
   v.relative_distance = r.norm() / initial_length_;
   v.flags = flags_;

@@ -1,6 +1,8 @@
 #pragma once
 // HSV, Homing with Stereovision (seed 000 section 3.1, after Nirmal and Lyons):
-// rotation a = mean wrap(beta(c_m) - beta(h_m)), distance d = mean s_x(h_m) (|c_m| - |h_m|),
+// rotation a = circular mean of wrap(beta(c_m) - beta(h_m)) (eq. 3's mean taken as a mean of
+// angles, so that it holds when the differences straddle +-180 degrees), distance
+// d = mean s_x(h_m) (|c_m| - |h_m|),
 // both CURRENT MINUS HOME (ALGORITHMS.md section 1 sign note; the paper prints home minus
 // current for eq. 3 and eq. 4, the negative of the motion that brings the robot home).
 // Motion: rotate by g_a a, then translate g_d d along the new x axis.

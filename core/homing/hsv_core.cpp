@@ -54,7 +54,9 @@ HomingVector hsvEstimate(const std::vector<HsvPair>& pairs, const HsvOptions& o,
     return v;
   }
   const bool med = o.aggregate == Aggregate::Median;
-  const double a = med ? median(rot) : mean(rot);
+  // Eq. 3 averages angle differences: as angles (an arithmetic mean of wrapped differences
+  // collapses to 0 when they straddle +-180 degrees, e.g. with home behind a turned robot).
+  const double a = med ? circularMedian(rot) : circularMean(rot);
   const double d = med ? median(dist) : mean(dist);
   HomingVector v;
   v.heading_change = a;

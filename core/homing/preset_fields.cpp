@@ -133,6 +133,10 @@ std::vector<PresetField> makeTable() {
   t.push_back(real("rhsv", "sonar_valley_floor_m", HL_REF(o.rhsv.sonar.valley_floor)));
   t.push_back(degrees("rhsv", "sonar_min_valley_width_deg", HL_REF(o.rhsv.sonar.min_valley_width)));
   t.push_back(degrees("rhsv", "sonar_side_clearance_deg", HL_REF(o.rhsv.sonar.side_clearance)));
+  t.push_back(
+      choice("rhsv", "sonar_clearance", HL_REF(o.rhsv.sonar.clearance), sonarClearanceFromString, {"angular", "body"}));
+  t.push_back(real("rhsv", "sonar_robot_radius_m", HL_REF(o.rhsv.sonar.robot_radius)));
+  t.push_back(real("rhsv", "sonar_margin_m", HL_REF(o.rhsv.sonar.margin)));
   t.push_back(integer("argyros", "max_pairs", HL_REF(o.argyros.max_pairs)));
   t.push_back(seed("argyros", "seed", HL_REF(o.argyros.seed)));
   t.push_back(integer("argyros", "min_matches", HL_REF(o.argyros.min_matches)));

@@ -17,12 +17,22 @@ int modBins(int b) {
 
 }  // namespace
 
+std::string toString(SonarClearance c) { return c == SonarClearance::Body ? "body" : "angular"; }
+
+std::optional<SonarClearance> sonarClearanceFromString(const std::string& s) {
+  if (s == "angular") return SonarClearance::Angular;
+  if (s == "body") return SonarClearance::Body;
+  return std::nullopt;
+}
+
 std::string SonarHistogramOptions::check() const {
   std::ostringstream e;
   if (!(d0 > 0) || !std::isfinite(d0)) e << "d0 must be positive; ";
   if (!(valley_floor >= 0) || !std::isfinite(valley_floor)) e << "valley_floor must be >= 0; ";
   if (!(min_valley_width >= 0) || !(min_valley_width <= kTwoPi)) e << "min_valley_width must be in [0, 360] deg; ";
   if (!(side_clearance >= 0) || !(side_clearance < kPi)) e << "side_clearance must be in [0, 180) deg; ";
+  if (!(robot_radius >= 0) || !std::isfinite(robot_radius)) e << "robot_radius must be >= 0; ";
+  if (!(margin >= 0) || !std::isfinite(margin)) e << "margin must be >= 0; ";
   std::string s = e.str();
   if (!s.empty()) s.resize(s.size() - 2);
   return s;
@@ -46,8 +56,11 @@ SonarHistogram::SonarHistogram(const SonarConfig& config, const SonarRanges& ran
     const double s = ranges[k];
     if (!std::isfinite(s) || s <= 0 || s >= options_.d0) continue;  // no echo, or beyond D0
     const double value = options_.d0 - s;
+    double half = config.half_beam;
+    if (options_.clearance == SonarClearance::Body)  // VFH+: where the disc would touch it
+      half += std::asin(std::min(1.0, (options_.robot_radius + options_.margin) / s));
     for (int b = 0; b < kBins; ++b)
-      if (std::abs(wrap(binAngle(b) - config.angles[k])) <= config.half_beam + kEps)
+      if (std::abs(wrap(binAngle(b) - config.angles[k])) <= half + kEps)
         h_[static_cast<size_t>(b)] = std::max(h_[static_cast<size_t>(b)], value);
   }
 }
@@ -90,6 +103,7 @@ std::vector<SonarValley> SonarHistogram::valleys() const {
 bool SonarHistogram::admissible(double heading) const {
   if (!std::isfinite(heading)) return false;
   const int centre = binOf(heading);
+  if (options_.clearance == SonarClearance::Body) return isFree(centre);
   const double min_deg = rad2deg(options_.min_valley_width);
   if (runLengthThrough(centre) + kEps < min_deg) return false;
   const int reach = static_cast<int>(std::ceil(rad2deg(options_.side_clearance))) + 1;

@@ -14,6 +14,17 @@
 // `min_valley_width` wide; a heading is admissible when it lies in a valley and every bin
 // within `side_clearance` of it is free. Readings that are not finite or <= 0 mean "no
 // echo" and are ignored.
+//
+// Two clearance models (`clearance`):
+//   angular  the paper's: valleys at least pi/4 wide and pi/8 free on each side of the
+//            heading, whatever the distance of the obstacle (Fang & Lyons section 3.3:
+//            this compensates "for lack of information about the robot size");
+//   body     the enlargement of VFH+ (Ulrich & Borenstein 1998): a reading s at a(k) marks
+//            a(k) +- (gamma + asin(min(1, (robot_radius + margin) / s))) occupied, the
+//            angles within which the robot's disc would touch an obstacle at that range, and
+//            a heading is admissible when its own bin is free (no valley width or side
+//            angle: the enlargement already keeps the body clear, near obstacles widely,
+//            far ones narrowly).
 
 #include <optional>
 #include <string>
@@ -25,12 +36,19 @@
 
 namespace hl {
 
+enum class SonarClearance { Angular, Body };
+std::string toString(SonarClearance c);  // "angular", "body"
+std::optional<SonarClearance> sonarClearanceFromString(const std::string& s);
+
 struct SonarHistogramOptions {
-  double d0 = 1.5;                          // m, obstacles farther than this are ignored (Table 4.1 D0)
-  double valley_floor = 0.0;                // m, bins with h <= floor are free
-  double min_valley_width = deg2rad(45.0);  // rad, narrower free runs are not navigable (pi/4)
-  double side_clearance = deg2rad(22.5);    // rad, free space needed on each side of a heading (pi/8)
-  std::string check() const;                // empty if valid, else what is wrong
+  double d0 = 1.5;                                     // m, obstacles farther than this are ignored (Table 4.1 D0)
+  double valley_floor = 0.0;                           // m, bins with h <= floor are free
+  double min_valley_width = deg2rad(45.0);             // rad, narrower free runs are not navigable (pi/4)
+  double side_clearance = deg2rad(22.5);               // rad, free space needed on each side of a heading (pi/8)
+  SonarClearance clearance = SonarClearance::Angular;  // angular: the paper's; body: VFH+ enlargement
+  double robot_radius = 0.25;                          // m, body: the robot's disc (Pioneer 3-AT: about 0.25)
+  double margin = 0.05;                                // m, body: extra clearance beyond the radius
+  std::string check() const;                           // empty if valid, else what is wrong
 };
 
 // A circular run of free bins.

@@ -56,19 +56,23 @@ void record(Motion& m, const MoveResult& r) {
   m.left_area = m.left_area || r.left_area;
 }
 
-// Algorithm 2 lines 9-12: turn to the sonar histogram's heading closest to the goal g_a a
-// (plus pi when d < 0), drive one short step, re-read the sonar, choose again, until the
-// point of the HSV motion is reached or g_d |d| (at most max_step) has been covered. The
-// point is kept in the odometry frame, so each re-choice after a detour aims at it.
+// Algorithm 2 lines 9-12: the travel direction is the sonar histogram's admissible heading
+// closest to the goal g_a a (plus pi when d < 0); drive one short step along it, re-read the
+// sonar, choose again, until the point of the HSV motion is reached or g_d |d| (at most
+// max_step) has been covered. The point is kept in the odometry frame, so each re-choice
+// after a detour aims at it. The body follows HSV: for d >= 0 it faces the travel direction
+// and drives forwards, for d < 0 it faces away from it and drives backwards (the sonar ring
+// covers the rear), so on level free ground RHSV moves, and ends facing, as HSV does.
 Motion rhsvDrive(const HomingVector& v, const HomingInput& in, const RhsvOptions& ro, const PlaybackOptions& o,
                  const Environment& env, Robot& robot, Rng& rng) {
   Motion m;
   if (!v.heading_change || !v.distance) return m;  // an ok RHSV vector has both
   const double a = *v.heading_change;
-  const double goal_robot = wrap(ro.hsv.g_a * a + (std::cos(v.direction - a) < 0 ? kPi : 0.0));
+  const bool backwards = std::cos(v.direction - a) < 0;  // d < 0: direction is a + pi
+  const double goal_robot = wrap(ro.hsv.g_a * a + (backwards ? kPi : 0.0));
   const double total = std::min(ro.hsv.g_d * std::abs(*v.distance), o.max_step);
   // The point the HSV motion would reach, in the odometry frame: after a detour the robot
-  // re-aims at it (seed 000 section 3.3: "until the point is reached or d has been travelled").
+  // re-aims at it (Fang & Lyons section 3.3: "until the point is reached or d has been travelled").
   const Pose start_odometry = robot.odometry();
   const double goal_x = start_odometry.x + total * std::cos(start_odometry.heading + goal_robot);
   const double goal_y = start_odometry.y + total * std::sin(start_odometry.heading + goal_robot);
@@ -92,14 +96,15 @@ Motion rhsvDrive(const HomingVector& v, const HomingInput& in, const RhsvOptions
     if (first) m.travel = *heading;
     first = false;
     const double len = std::min(o.sonar_step, total - covered);
-    const MoveResult r = robot.move(*heading, len);
-    m.rotate += *heading;
+    const double turn = backwards ? wrap(*heading + kPi) : *heading;
+    const MoveResult r = robot.move(turn, backwards ? -len : len);
+    m.rotate += turn;
     covered += len;
     record(m, r);
     if (r.collided || r.left_area) break;
     sonar = env.sonar(robot.truth(), rng);
   }
-  m.drive = covered;
+  m.drive = backwards ? -covered : covered;
   return m;
 }
 
@@ -127,6 +132,7 @@ std::string PlaybackOptions::check() const {
   if (!positiveFinite(max_step)) e << "max_step must be positive; ";
   if (!positiveFinite(sonar_step)) e << "sonar_step must be positive; ";
   if (!(relative_stop >= 0) || !std::isfinite(relative_stop)) e << "relative_stop must be >= 0; ";
+  if (!positiveFinite(reach_radius)) e << "reach_radius must be positive; ";
   std::string s = e.str();
   if (!s.empty()) s.resize(s.size() - 2);
   return s;
@@ -235,11 +241,12 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
       if (!reason.empty()) run.stop_reason = reason;
     };
     if (!obs.source.empty() && obs.source == home.source) {  // a grid run showing the home snapshot itself
-      finish("converged");
+      finish("at-home-view");
       break;
     }
     if (!v.ok()) {  // the robot stays where it is; a run gives up after max_failures in a row
-      finish(++failures >= options.max_failures ? "failed" : "");
+      const bool lost = v.status == HomingStatus::TooFewMatches;
+      finish(++failures >= options.max_failures ? (lost ? "lost-matches" : "method-failed") : "");
       previous_rotate = 0.0;
       moved_since_view = false;
       continue;
@@ -247,23 +254,25 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     failures = 0;
     if (v.distance) previous_distance = v.distance;
 
-    bool converged = false;
-    if (ctl == Controller::Hsv || ctl == Controller::Rhsv) converged = shouldStop(v, hsv);
-    if (ctl == Controller::Metric) converged = v.distance && *v.distance < options.homing.hsv.dtol;
-    if (ctl == Controller::Structure) converged = v.relative_distance && *v.relative_distance < options.relative_stop;
+    // Why the method says stop ("" = go on): its own rule, or the halved step.
+    std::string stop;
+    if ((ctl == Controller::Hsv || ctl == Controller::Rhsv) && shouldStop(v, hsv)) stop = "stop-rule";
+    if (ctl == Controller::Metric && v.distance && *v.distance < options.homing.hsv.dtol) stop = "stop-rule";
+    if (ctl == Controller::Structure && v.relative_distance && *v.relative_distance < options.relative_stop)
+      stop = "stop-rule";
     if (ctl == Controller::BearingOnly || ctl == Controller::Structure) {
       // The robot knows its heading only from odometry; a turn of more than 90 degrees of
       // the direction in that frame means it has passed home.
       const double world = wrap(robot.odometry().heading + v.direction);
       if (previous_world_direction && std::abs(wrap(world - *previous_world_direction)) > kPi / 2) step_length *= 0.5;
       previous_world_direction = world;
-      converged = converged || step_length < options.min_step;
+      if (stop.empty() && step_length < options.min_step) stop = "step-halved";
     }
     // Algorithms 1 and 2 are do-while loops: the last comparison's motion is still executed
     // before the loop condition ends the run. The other controllers stop without moving.
     const bool move_then_stop = ctl == Controller::Hsv || ctl == Controller::Rhsv;
-    if (converged && !move_then_stop) {
-      finish("converged");
+    if (!stop.empty() && !move_then_stop) {
+      finish(stop);
       break;
     }
 
@@ -281,12 +290,12 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
       case Controller::BearingOnly:
       case Controller::Structure: m = turnAndDrive(robot, v.direction, std::min(step_length, options.max_step)); break;
     }
-    s.rotate = m.rotate;
+    s.rotate = wrap(m.rotate);  // net turn (RHSV's short-step turns can add up past 180 degrees)
     s.drive = m.drive;
     s.travel = m.travel;
     s.collided = m.collided;
     // A grid database never turns the robot: its views all have the database's heading.
-    previous_rotate = env.fixedHeading() ? 0.0 : m.rotate;
+    previous_rotate = env.fixedHeading() ? 0.0 : s.rotate;
     moved_since_view = true;
     if (m.collided) ++run.collisions;
     if (m.collided && options.stop_on_collision)
@@ -296,15 +305,26 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     else if (m.blocked)
       finish("blocked");
     else
-      finish(converged ? "converged" : "");
+      finish(stop);
   }
   if (run.stop_reason.empty()) run.stop_reason = "max-steps";
   run.path = robot.path();
   run.final_pose = robot.truth();
   run.final_error = planarDistance(run.final_pose, home_pose);
   run.path_length = pathLength(run.path);
+  run.reach_radius = options.reach_radius;
+  run.reached = run.final_error <= options.reach_radius;
   ctx.report(1.0, "done");
   return run;
+}
+
+std::string outcomeText(const PlaybackRun& run) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(2);
+  o << run.stop_reason << ", " << (run.reached ? "reached home" : "not home") << " (" << run.final_error
+    << " m from home, radius " << run.reach_radius << " m)";
+  return o.str();
 }
 
 }  // namespace hl

@@ -43,7 +43,12 @@
 // - A failed vector moves nothing (no paper says what to do); on an unchanged view the next
 //   step usually fails again, so "failed" follows after max_failures.
 // - Every drive is at most max_step. HSV drives backwards when d < 0 (Algorithm 1 translates
-//   by g_d d); RHSV turns to the chosen heading (g_a a + pi for d < 0) and drives forwards.
+//   by g_d d). RHSV does the same: its travel direction is the admissible heading closest to
+//   g_a a + pi, and for d < 0 the robot faces away from it and reverses along it (the sonar
+//   ring covers the rear). Turning round to drive forwards would leave the robot facing
+//   away from home's heading, so that every next step starts with a turn of about 180
+//   degrees (seen before: headings 0, 178, 10, -179, ... from home straight behind); the
+//   paper says RHSV is HSV on level free ground, and this way their motions are the same.
 // - RHSV keeps the goal point (where the HSV motion would end) in the odometry frame during
 //   its short steps, so each re-choice after a detour aims at it; "blocked" (no admissible
 //   heading) ends the run, which seed 000 never reports.
@@ -60,7 +65,20 @@
 //   relative_distance < relative_stop.
 // - Grid databases: the robot is holonomic (Environment::fixedHeading): its heading is the
 //   shown snapshot's, a turn only changes the direction of the translation. A run shown the
-//   home snapshot itself stops "converged" (the view is the home view; no method can do better).
+//   home snapshot itself stops "at-home-view" (the view is the home view; no method can do better).
+//
+// Stop reasons (PlaybackRun::stop_reason; why the run ended, not whether it got home, which
+// is PlaybackRun::reached against ground truth):
+//   stop-rule     the method's own rule said stop (HSV/RHSV: shouldStop() after the last
+//                 motion; metric: distance < hsv.dtol; goedeme-ekf: relative_stop);
+//   step-halved   bearing-only: the halved step fell below min_step (home passed often);
+//   at-home-view  grid database: the nearest snapshot is the home snapshot itself;
+//   max-steps     max_steps views without a stop;
+//   collision     a move touched the scene (with stop_on_collision);
+//   blocked       RHSV: no admissible sonar heading;
+//   left-area     a move left the environment's area;
+//   lost-matches  max_failures failed vectors in a row, the last for too few matches;
+//   method-failed max_failures failed vectors in a row, the last for another reason.
 // - The start pose's roll, pitch and height are kept for the whole run (the robot stays on
 //   its terrain); home may be tilted independently (seed 000 Table 4.2: rolled home image).
 
@@ -91,6 +109,7 @@ struct PlaybackOptions {
   double max_step = 1.0;       // m, longest single drive of any method
   double sonar_step = 0.15;    // m, RHSV's short steps
   double relative_stop = 0.1;  // goedeme-ekf: stop when this share of the first estimate is left
+  double reach_radius = 0.5;   // m, a run "reached home" when it stops within this of home's true position
   bool track = false;          // track the start's matches by KLT instead of matching each step
   bool stop_on_collision = true;
   bool keep_tracks = false;     // tracked runs: keep each step's KLT correspondences (the GUI shows them)
@@ -111,7 +130,7 @@ struct PlaybackStep {
   std::optional<SonarRanges> sonar;                   // reading at this step
   std::optional<double> travel;                       // rad, robot frame: heading actually driven (RHSV: the valley's)
   double rotate = 0.0;                                // rad, commanded turn (RHSV: sum over its short steps)
-  double drive = 0.0;                                 // m, commanded drive (sum of RHSV's short steps)
+  double drive = 0.0;                                 // m, commanded drive, < 0 backwards (RHSV: sum of short steps)
   double extract_seconds = 0.0, match_seconds = 0.0;  // wide-baseline matching (step 0: with the home's extraction)
   double track_seconds = 0.0;                         // KLT into this view (tracked runs)
   double method_seconds = 0.0;  // HomingVector::seconds (goedeme-ekf: one EKF update, or the start)
@@ -130,9 +149,15 @@ struct PlaybackRun {
   double final_error = 0.0;  // m, planar distance from home where the run stopped
   double path_length = 0.0;  // m, along `path`
   int collisions = 0;
-  std::string stop_reason;       // "converged", "max-steps", "collision", "blocked", "failed", "left-area"
+  std::string stop_reason;       // why the run ended: see "Stop reasons" above
+  bool reached = false;          // final_error <= reach_radius: ground truth, not the method's opinion
+  double reach_radius = 0.5;     // m, PlaybackOptions::reach_radius of the run
   double initial_seconds = 0.0;  // first step's extraction and matching (seed 001's 858 ms)
 };
+
+// "stop-rule, reached home (0.19 m from home, radius 0.50 m)": the words the CLI, the
+// experiments and the GUI show for a run's outcome.
+std::string outcomeText(const PlaybackRun& run);
 
 // Runs one homing from `start` to the home described by `home` (its view and sensors) and
 // `home_pose` (ground truth, only used for errors). The cache may be null. Throws

@@ -19,6 +19,7 @@ Robot::Robot(const Environment& env, const Pose& start, const MotionNoise& noise
     : env_(env), noise_(noise), rng_(rng), truth_(start), odometry_(start), path_{start} {}
 
 MoveResult Robot::move(double rotate, double drive) {
+  rotate = wrap(rotate);  // the short way round: turn noise scales with the turn
   const double turn_rel = rng_.gaussian(noise_.turn_sigma), turn_abs = rng_.gaussian(noise_.turn_bias_sigma);
   const double drive_rel = rng_.gaussian(noise_.drive_sigma);
   const double turned = rotate * (1.0 + turn_rel) + turn_abs, driven = drive * (1.0 + drive_rel);

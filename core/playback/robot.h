@@ -34,8 +34,8 @@ class Robot {
  public:
   Robot(const Environment& env, const Pose& start, const MotionNoise& noise, Rng& rng);
 
-  // Turn by `rotate` (rad, CCW), then drive `drive` (m, negative = backwards) along the new
-  // heading; the drive stops where the environment blocks it.
+  // Turn by `rotate` (rad, CCW, taken the short way: wrapped to (-pi, pi]), then drive `drive` (m, negative =
+  // backwards) along the new heading; the drive stops where the environment blocks it.
   MoveResult move(double rotate, double drive);
   // Sets the heading of both the true pose and the odometry (grid databases: the heading
   // of the snapshot shown, which the directions refer to).

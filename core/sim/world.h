@@ -77,10 +77,11 @@ struct World {
 // the textures (and, for "field", the landmarks). Throws std::invalid_argument listing the
 // valid names for an unknown name.
 World makeWorld(const std::string& name, uint64_t seed = 1);
-std::vector<std::string> worldNames();  // {"lab", "clutter", "field", "room-grid"}
+std::vector<std::string> worldNames();  // {"lab", "clutter", "clutter-lab", "field", "room-grid"}
 
 World makeLabWorld(uint64_t seed = 1);
 World makeClutterWorld(uint64_t seed = 1);
+World makeClutterLabWorld(uint64_t seed = 1);  // Fang & Lyons Fig. 6: screens, small goal area
 World makeFieldWorld(uint64_t seed = 1, int landmarks = 24);
 World makeRoomGridWorld(uint64_t seed = 1);
 

@@ -111,6 +111,43 @@ World makeClutterWorld(uint64_t seed) {
   return w;
 }
 
+// Fang & Lyons section 4.2 and Fig. 6: textured hardboard screens interleaved between an
+// area of start locations and a much smaller goal area, in the lab room, so that no straight
+// path and no direct view of the goal exists, while the room's walls, posters and ceiling
+// stay visible above the screens. The paper gives no sizes; ours, with the reasoning:
+// - Screens 1.22 m wide and 0.61 m high (a 4 ft x 8 ft hardboard sheet cut in four), 3 cm
+//   thick, standing on the floor. The camera is 0.4 m up, so a screen hides the robot at
+//   the goal (and the floor there) from any camera behind it, but only the lower part of
+//   the view: from 0.6 m (the nearest a 0.25 m robot passes with some clearance) it hides
+//   elevations below atan(0.21 / 0.6) = 19 degrees of the strip's +-26 (a wall 3 m away
+//   stays in view above 1.4 m), from 1.5 m below 8 degrees (walls 3 to 6 m away stay in
+//   view above 0.8 to 1.2 m, with their posters and the furniture tops); the ceiling, 2.4 m
+//   above the camera, enters the view's +26 degree edge 4.9 m away. The lab's own clutter
+//   world has 1 m barriers instead, which hide nearly all of the room from the start area.
+// - Goal area x in [-1.7, -1.3], y in [-0.2, 0.2] (0.4 m square); start area x in
+//   [1.2, 1.8], y in [-1.2, 1.2].
+// - West row (x = -0.5): one screen across y in [-0.61, 0.61]: every sight line from the
+//   start area to the goal area crosses x = -0.5 within |y| <= 0.61, so none is free.
+// - East row (x = +0.5): two screens, y in [-1.83, -0.61] and [0.61, 1.83], interleaved with
+//   the west one: a straight drive that clears the west screen's end (|y| > 0.61 there, with
+//   the robot's 0.25 m radius) meets an east screen, so no straight path exists. The way
+//   home goes through the east gap (|y| < 0.61) and round a west screen end, or round the
+//   outside of the east row; either way the screens funnel the robot towards the goal.
+World makeClutterLabWorld(uint64_t seed) {
+  World w = makeLabWorld(seed);
+  w.name = "clutter-lab";
+  constexpr double kHeight = 0.61, kHalfThick = 0.015, kWidth = 1.22;
+  auto screen = [&](double x, double y0) {
+    w.addBox({x - kHalfThick, y0, 0}, {x + kHalfThick, y0 + kWidth, kHeight}, w.nextProcedural(0.6));
+  };
+  screen(-0.5, -0.61);
+  screen(0.5, -0.61 - kWidth);
+  screen(0.5, 0.61);
+  w.home_area = AlignedBox2d(Vector2d(-1.7, -0.2), Vector2d(-1.3, 0.2));
+  w.start_area = AlignedBox2d(Vector2d(1.2, -1.2), Vector2d(1.8, 1.2));
+  return w;
+}
+
 // Open ground (80 m square: every range from the open area stays below 65 m, inside the
 // Depth16 range at 1 mm) under a sky; `landmarks` cylinders and boxes with centres uniform
 // in bearing and U(5, 20) m from the origin, pushed out where needed so that no landmark
@@ -184,11 +221,12 @@ World makeRoomGridWorld(uint64_t seed) {
   return w;
 }
 
-std::vector<std::string> worldNames() { return {"lab", "clutter", "field", "room-grid"}; }
+std::vector<std::string> worldNames() { return {"lab", "clutter", "clutter-lab", "field", "room-grid"}; }
 
 World makeWorld(const std::string& name, uint64_t seed) {
   if (name == "lab") return makeLabWorld(seed);
   if (name == "clutter") return makeClutterWorld(seed);
+  if (name == "clutter-lab") return makeClutterLabWorld(seed);
   if (name == "field") return makeFieldWorld(seed);
   if (name == "room-grid") return makeRoomGridWorld(seed);
   std::string list;

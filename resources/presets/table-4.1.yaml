@@ -1,5 +1,7 @@
-# HomingLab options preset: seed 000 (Fang and Lyons, "Robust Homing with Stereovision")
-# Table 4.1, the gains and tolerances used in all of its HSV and RHSV trials.
+# HomingLab options preset: Fang and Lyons, "Robust Homing with Stereovision", Table 4.1,
+# the gains and tolerances used in all of its HSV and RHSV trials. HSV and RHSV stop when
+# both |a| <= tol and |d| <= Dtol (stop_rule both-within); table-4.1-printed has the
+# printed loop condition instead. The closed-loop experiments use this preset.
 #
 # Format (read by hl::applyPreset, core/homing/preset.h):
 #   format/version  identify the file; name/description are free text.
@@ -10,7 +12,7 @@
 format: hominglab-preset
 version: 1
 name: table-4.1
-description: Seed 000 Table 4.1 (tol 15 deg, Dtol 250 mm, g_a 0.9, g_d 0.9, g_c 0.5, D0 1500 mm)
+description: Fang and Lyons Table 4.1 (tol 15 deg, Dtol 250 mm, g_a 0.9, g_d 0.9, g_c 0.5, D0 1500 mm)
 
 hsv:
   tol_deg: 15      # printed "150" in the seed text: a lost degree sign

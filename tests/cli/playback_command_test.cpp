@@ -37,6 +37,8 @@ TEST(PlaybackCommand, WorldRunWritesTrajectoryJsonAndPlot) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("final error"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("collisions 0"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.out.find(", reached home (") != std::string::npos || r.out.find(", not home (") != std::string::npos)
+      << r.out;
 
   const std::string csv = test::readText(dir / "trajectory.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
@@ -60,7 +62,11 @@ TEST(PlaybackCommand, WorldRunWritesTrajectoryJsonAndPlot) {
   EXPECT_EQ(j["collisions"], 0);
   EXPECT_EQ(j["options"]["world"], "lab");
   EXPECT_EQ(j["options"]["view_size"], "160x120");
-  EXPECT_TRUE(j["stop_reason"] == "converged" || j["stop_reason"] == "max-steps") << j["stop_reason"];
+  EXPECT_TRUE(j["stop_reason"] == "stop-rule" || j["stop_reason"] == "max-steps") << j["stop_reason"];
+  // Whether it got home is ground truth, apart from why it stopped, in the same words as the CLI.
+  EXPECT_EQ(j["reached_home"].get<bool>(), j["final_error_m"].get<double>() <= j["reach_radius_m"].get<double>());
+  EXPECT_EQ(j["reach_radius_m"], 0.5);
+  EXPECT_NE(j["outcome"].get<std::string>().find(j["stop_reason"].get<std::string>()), std::string::npos);
   const std::string svg = test::readText(dir / "track.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("<polyline"), std::string::npos);

@@ -19,9 +19,10 @@ namespace {
 using Rows = std::map<std::pair<std::string, double>, BonRow>;  // (method, value) -> row
 
 Rows run(const std::string& sweep, const std::vector<std::string>& methods, int trials, int search_trials = 0,
-         double grid_step = 0.5) {
+         double grid_step = 0.5, CompassReading reading = CompassReading::Variance) {
   BonFieldsOptions o;
   o.sweeps = {sweep};
+  o.compass_reading = reading;
   o.methods = methods;
   o.trials = trials;
   o.predsearch_trials = search_trials;
@@ -55,8 +56,30 @@ TEST(BonFields, WithoutErrorsAllMethodsLeadHome) {
   for (const auto& m : kFast) EXPECT_LT(r.at({m, 100.0}).pair_deg->mean, r.at({m, 5.0}).pair_deg->mean) << m;
 }
 
+TEST(BonFields, CompassNumbersReadAsVarianceOrSd) {
+  BonSimOptions base;
+  const auto variance = bonSweep("compass", base, CompassReading::Variance);
+  const auto sd = bonSweep("compass", base, CompassReading::Sd);
+  ASSERT_EQ(variance.size(), 7u);
+  ASSERT_EQ(sd.size(), 7u);
+  for (size_t k = 0; k < variance.size(); ++k) {
+    EXPECT_EQ(variance[k].value, sd[k].value);  // the printed number either way
+    EXPECT_NEAR(rad2deg(variance[k].sim.compass_sigma), std::sqrt(variance[k].value), 1e-12);
+    EXPECT_NEAR(rad2deg(sd[k].sim.compass_sigma), sd[k].value, 1e-12);
+    EXPECT_EQ(bonSettingKey(variance[k]), bonSettingKey(sd[k]));  // the same layouts: paired
+  }
+  EXPECT_EQ(variance[0].variable, "compass_variance_deg2");
+  EXPECT_EQ(sd[0].variable, "compass_sd_deg");
+  const auto both = bonSweep("wrong-compass10", base, CompassReading::Variance);
+  EXPECT_NEAR(rad2deg(both.front().sim.compass_sigma), std::sqrt(10.0), 1e-12);
+  EXPECT_NEAR(rad2deg(bonSweep("wrong-compass10", base, CompassReading::Sd).front().sim.compass_sigma), 10.0, 1e-12);
+  EXPECT_EQ(BonFieldsOptions().compass_reading, CompassReading::Variance);  // the paper's wording
+}
+
+// Fig. 4-A's ordering holds at sd 10 and 16 degrees (the sd reading: under the variance
+// reading the largest noise is 4 degrees, where the methods lie closer together).
 TEST(BonFields, WithCompassNoiseOnlineAlvIsBestAndGradientAwClose) {
-  const Rows r = run("compass", kFast, 16);
+  const Rows r = run("compass", kFast, 16, 0, 0.5, CompassReading::Sd);
   for (const auto& m : kFast) EXPECT_GT(ideal(r, m, 16), ideal(r, m, 0) + 2.0) << m;  // noise hurts everyone
   for (double sd : {10.0, 16.0}) {
     for (const char* other : {"grad-nw", "grad-kw"}) {
@@ -82,7 +105,7 @@ TEST(BonFields, WithWrongMatchesGradientNwAndPredSearchDegradeLeast) {
 TEST(BonFields, WithBothErrorsGradientNwStaysAheadOfGradientAw) {
   // Seed 002 Fig. 4-C: Gradient-NW (and PredSearchEDA) ahead of the others. Here Gradient-NW
   // is clearly ahead of Gradient-AW, while Online-ALV stays level with it (reported, not tested).
-  const Rows r = run("wrong-compass10", kFast, 12);
+  const Rows r = run("wrong-compass10", kFast, 12, 0, 0.5, CompassReading::Sd);
   for (double w : {30.0, 40.0, 50.0}) {
     EXPECT_LT(ideal(r, "grad-nw", w), ideal(r, "grad-aw", w)) << w;
     EXPECT_LT(target(r, "grad-nw", w), target(r, "grad-aw", w)) << w;

@@ -36,7 +36,11 @@ ExperimentArgs smallArgs(const Experiment& e, const std::string& view_size, int 
 
 ExperimentArgs argsOf(const std::string& name) {
   const Experiment* e = findExperiment(name);
-  if (name == "rhsv-tilt") return smallArgs(*e, "128x96", 10);
+  if (name == "rhsv-tilt") {
+    ExperimentArgs a = smallArgs(*e, "128x96", 10);
+    a.values["starts"] = "both";  // near-axis and arbitrary starts
+    return a;
+  }
   if (name == "rhsv-clutter") return smallArgs(*e, "128x96", 16);
   return smallArgs(*e, "360x75", 16);
 }
@@ -80,8 +84,15 @@ std::vector<const TrialRow*> rowsOf(const Ran& r, const std::string& condition) 
   return out;
 }
 
+std::vector<TrialRow> conditionRowsBelow(const std::vector<TrialRow>& rows, int n) {
+  std::vector<TrialRow> out;
+  for (const auto& r : rows)
+    if (r.trial < n) out.push_back(r);
+  return out;
+}
+
 std::vector<std::string> conditionsOf(const std::string& name) {
-  if (name == "rhsv-tilt") return rhsvTiltConditions();
+  if (name == "rhsv-tilt") return rhsvTiltConditions(rhsvTiltOptions(argsOf(name)));
   if (name == "rhsv-clutter") return rhsvClutterConditions();
   return omniStructureConditions();
 }
@@ -141,13 +152,15 @@ TEST_P(Structure, FilesRowsAndJson) {
 }
 
 // The conditions of a trial share the start pose (and the home position): a paired design.
+// rhsv-tilt's "-any" conditions share the home and their own (unbounded) start.
 TEST_P(Structure, ConditionsOfATrialShareTheirPoses) {
   const std::string name = GetParam();
   const Ran& r = ran(name);
   const auto conditions = conditionsOf(name);
   for (int t = 0; t < kTrials; ++t) {
-    const TrialRow& first = *rowsOf(r, conditions[0])[static_cast<size_t>(t)];
     for (const auto& c : conditions) {
+      const bool any = c.ends_with("-any");
+      const TrialRow& first = *rowsOf(r, any ? conditions[3] : conditions[0])[static_cast<size_t>(t)];
       const TrialRow& row = *rowsOf(r, c)[static_cast<size_t>(t)];
       EXPECT_EQ(row.start.x, first.start.x) << c << " " << t;
       EXPECT_EQ(row.start.y, first.start.y) << c << " " << t;
@@ -190,14 +203,26 @@ TEST(RhsvTilt, RolledConditionsHaveARolledHomeAndTheMethodsCompared) {
   for (const char* c : {"hsv-rolled", "rhsv-rolled"})
     for (const TrialRow* row : rowsOf(r, c)) EXPECT_NEAR(rad2deg(row->home.tilt.roll), 20.0, 1e-9) << c;
   for (const TrialRow* row : rowsOf(r, "rhsv-rolled")) EXPECT_EQ(row->method, "rhsv");
-  // Starts at least 1 m from home, inside the open area, within 0.5 m of the home's axis.
+  // Starts at least 1 m from home, inside the open area; near-axis starts within 0.5 m of the
+  // home's axis; the "-any" conditions share trial t's home.
   for (const auto& row : r.rows) {
     EXPECT_GE(std::hypot(row.start.x - row.home.x, row.start.y - row.home.y), 1.0 - 1e-3);
     EXPECT_LE(std::max(std::abs(row.start.x), std::abs(row.start.y)), 1.7 + 1e-9);
     const double across = -(row.start.x - row.home.x) * std::sin(row.home.heading) +
                           (row.start.y - row.home.y) * std::cos(row.home.heading);
-    EXPECT_LE(std::abs(across), 0.5 + 1e-3);
+    if (!row.condition.ends_with("-any")) {
+      EXPECT_LE(std::abs(across), 0.5 + 1e-3) << row.condition;
+    }
   }
+  for (const char* c : {"hsv-level", "hsv-rolled", "rhsv-rolled"}) {
+    const auto axis = rowsOf(r, c), any = rowsOf(r, std::string(c) + "-any");
+    ASSERT_EQ(axis.size(), any.size()) << c;
+    for (size_t k = 0; k < axis.size(); ++k) {
+      EXPECT_EQ(axis[k]->home.x, any[k]->home.x) << c;
+      EXPECT_EQ(axis[k]->method, any[k]->method) << c;
+    }
+  }
+  EXPECT_EQ(r.json["tests"].size(), 4u);
   // The rolled home view shares fewer features with the level current views (upright SIFT
   // descriptors are not rotation invariant): the mechanism behind Table 4.2.
   double level = 0, rolled = 0;
@@ -212,7 +237,7 @@ TEST(RhsvTilt, RolledConditionsHaveARolledHomeAndTheMethodsCompared) {
 
 TEST(RhsvClutter, RhsvCollidesNoMoreThanHsvAndStartsAcrossTheBarriers) {
   const Ran& r = ran("rhsv-clutter");
-  const World w = makeClutterWorld(1);
+  const World w = makeWorld("clutter-lab", 1);
   for (const auto& row : r.rows) {
     EXPECT_TRUE(w.home_area.contains(Eigen::Vector2d(row.home.x, row.home.y)));
     EXPECT_TRUE(w.start_area.contains(Eigen::Vector2d(row.start.x, row.start.y)));
@@ -221,8 +246,49 @@ TEST(RhsvClutter, RhsvCollidesNoMoreThanHsvAndStartsAcrossTheBarriers) {
   for (const TrialRow* row : rowsOf(r, "hsv")) hsv += row->collisions;
   for (const TrialRow* row : rowsOf(r, "rhsv")) rhsv += row->collisions;
   EXPECT_LE(rhsv, hsv);
+  for (const TrialRow* row : rowsOf(r, "rhsv-body")) EXPECT_EQ(row->method, "rhsv");
+  EXPECT_EQ(r.json["options"]["world"], "clutter-lab");
   EXPECT_EQ(r.json["summaries"]["hsv"]["collisions"], hsv);
   EXPECT_EQ(r.json["paper"]["conditions"]["rhsv"]["mean_error_mm"], 427.0);
+}
+
+// Variances both ways, and the first paper_trials trials reported apart.
+TEST(ClosedLoopReport, VarianceOverNAndThePapersTrialCount) {
+  ClosedLoopSpec s;
+  s.experiment = "x";
+  s.conditions = {"a", "b"};
+  s.comparisons = {{"a", "b", "error_mm", std::nullopt}};
+  s.paper_trials = 10;
+  std::vector<TrialRow> rows;
+  for (int t = 0; t < 12; ++t)
+    for (const char* c : {"a", "b"}) {
+      TrialRow r;
+      r.condition = c;
+      r.method = "hsv";
+      r.trial = t;
+      r.error_mm = (std::string(c) == "a" ? 100.0 : 300.0) + (t < 10 ? 10.0 * t : 1000.0);
+      rows.push_back(r);
+    }
+  const ConditionStats a = conditionStats(rows, "a");
+  EXPECT_NEAR(a.error_variance_over_n_mm2, a.error_variance_mm2 * 11.0 / 12.0, 1e-9);
+  ExperimentArgs args;
+  args.values = {{"seed", "1"}};
+  const nlohmann::json j = nlohmann::json::parse(closedLoopJson(s, args, rows));
+  ASSERT_TRUE(j.contains("paper_trials"));
+  EXPECT_EQ(j["paper_trials"]["trials"], 10);
+  EXPECT_EQ(j["paper_trials"]["summaries"]["a"]["trials"], 10);
+  EXPECT_NEAR(j["paper_trials"]["summaries"]["a"]["error_mm"]["mean"].get<double>(), 145.0, 1e-9);
+  // 0, 10, ..., 90: sample variance 916.67, divided by n 825.
+  EXPECT_NEAR(j["paper_trials"]["summaries"]["a"]["error_variance_mm2"].get<double>(), 9166.7 / 10, 0.1);
+  EXPECT_NEAR(j["paper_trials"]["summaries"]["a"]["error_variance_over_n_mm2"].get<double>(), 825.0, 1e-9);
+  EXPECT_EQ(j["summaries"]["a"]["trials"], 12);
+  EXPECT_EQ(j["paper_trials"]["tests"].size(), 1u);
+  const std::string text = closedLoopSummary(s, rows);
+  EXPECT_NE(text.find("the first 10 trials"), std::string::npos) << text;
+  EXPECT_NE(text.find("var/n mm^2"), std::string::npos);
+  // No extra block when no condition ran more than the paper's count.
+  const nlohmann::json k = nlohmann::json::parse(closedLoopJson(s, args, conditionRowsBelow(rows, 10)));
+  EXPECT_FALSE(k.contains("paper_trials"));
 }
 
 TEST(OmniStructure, StructurelessCyclesAreCheaperThanTheEkf) {
@@ -255,8 +321,11 @@ TEST(PlaybackExperiments, RegisteredWithTheirOptionsAndUnits) {
     ASSERT_NE(e, nullptr) << name;
     EXPECT_TRUE(e->byUnits()) << name;
     ExperimentArgs a = defaultArgs(*e);
-    EXPECT_EQ(a.values.at("trials"), "10") << name;  // the papers' 10 trials
-    EXPECT_EQ(e->units(a), 10 * static_cast<int>(conditionsOf(name).size())) << name;
+    // The papers' 10 trials; rhsv-tilt 30 (and both start sets) for power.
+    const int trials = std::string(name) == "rhsv-tilt" ? 30 : 10;
+    EXPECT_EQ(a.values.at("trials"), std::to_string(trials)) << name;
+    const size_t conditions = std::string(name) == "rhsv-tilt" ? 6 : conditionsOf(name).size();
+    EXPECT_EQ(e->units(a), trials * static_cast<int>(conditions)) << name;
     a.values["view-size"] = "160by120";
     EXPECT_THROW(e->units(a), std::invalid_argument) << name;
     try {

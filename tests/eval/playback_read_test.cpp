@@ -58,6 +58,8 @@ void expectSameRun(const PlaybackRun& r, const PlaybackRun& w) {
   EXPECT_DOUBLE_EQ(r.path_length, w.path_length);
   EXPECT_EQ(r.collisions, w.collisions);
   EXPECT_EQ(r.stop_reason, w.stop_reason);
+  EXPECT_EQ(r.reached, w.reached);
+  EXPECT_DOUBLE_EQ(r.reach_radius, w.reach_radius);
   EXPECT_NEAR(r.initial_seconds, w.initial_seconds, 1e-12);
   ASSERT_EQ(r.steps.size(), w.steps.size());
   for (size_t k = 0; k < r.steps.size(); ++k) {
@@ -106,7 +108,9 @@ PlaybackRun handMade() {
   run.final_error = 0.1118033988749895;
   run.path_length = 4.123456789;
   run.collisions = 1;
-  run.stop_reason = "converged";
+  run.stop_reason = "stop-rule";
+  run.reached = true;
+  run.reach_radius = 0.3;
   run.initial_seconds = 0.8581234;
   PlaybackStep a;
   a.step = 0;

@@ -7,6 +7,7 @@
 #include "homing/hsv.h"
 #include "homing/hsv_core.h"
 #include "homing/registry.h"
+#include "homing/statistics.h"
 #include "homing_test_util.h"
 
 namespace hl {
@@ -114,6 +115,48 @@ TEST(Hsv, StopRules) {
   EXPECT_FALSE(shouldStop(failure(HomingStatus::TooFewMatches, "x", 0), both));
 }
 
+// Eq. 3's mean is a mean of angles. A robot at home turned by `turn` sees every bearing
+// difference near -turn; with 2 degrees of bearing noise, turns near 180 degrees give
+// differences on both sides of +-180, whose arithmetic mean collapses towards 0.
+TEST(Hsv, RotationIsACircularMeanAcrossTheHalfTurn) {
+  const auto lm = test::labLandmarks(30, 5);
+  SyntheticOptions noisy;
+  noisy.view.bearing_sigma = deg2rad(2.0);
+  noisy.seed = 3;
+  HsvOptions median;
+  median.aggregate = Aggregate::Median;
+  for (const double turn : {150.0, 175.0, 179.0, 181.0, 200.0}) {
+    for (const double sign : {1.0, -1.0}) {
+      const double heading = sign * turn;
+      const Pose cur = pose(0, 0, heading);  // at home, turned by `heading`: no parallax
+      const HomingInput in = makeSyntheticPair(lm, kHome, cur, noisy).input;
+      const double want = wrap(-deg2rad(heading));  // the rotation back to home's heading
+      for (const HsvMethod& m : {HsvMethod(), HsvMethod(median)}) {
+        const HomingVector v = m.compute(in);
+        ASSERT_TRUE(v.ok()) << heading << ": " << v.reason;
+        EXPECT_LT(test::angleErrorDeg(*v.heading_change, want), 1.5)
+            << "turn " << heading << " deg, " << toString(m.options().aggregate)
+            << ": a = " << rad2deg(*v.heading_change);
+        EXPECT_GT(v.used, 20);
+      }
+    }
+  }
+}
+
+TEST(Hsv, CircularMeanAndMedianOfAnglesStraddlingPi) {
+  EXPECT_NEAR(std::abs(circularMean({deg2rad(179), deg2rad(-179)})), kPi, 1e-12);
+  EXPECT_NEAR(mean({deg2rad(179), deg2rad(-179)}), 0.0, 1e-12);  // what eq. 3 read literally gives
+  EXPECT_NEAR(circularMean({deg2rad(170), deg2rad(-160)}), deg2rad(-175), 1e-12);
+  EXPECT_NEAR(circularMedian({deg2rad(170), deg2rad(175), deg2rad(-170), deg2rad(-90)}), deg2rad(-177.5), 1e-9);
+  EXPECT_NEAR(circularMedian({0.1, 0.2, 0.9}), 0.2, 1e-12);  // ordinary angles: the ordinary median
+  EXPECT_EQ(circularMean({}), 0.0);
+  EXPECT_EQ(circularMedian({}), 0.0);
+  for (const double a : {circularMean({kPi, kPi}), circularMedian({kPi, -kPi, kPi})}) {
+    EXPECT_GT(a, -kPi);  // (-pi, pi]
+    EXPECT_LE(a, kPi);
+  }
+}
+
 TEST(Hsv, MotionDrivesBackwardsWhenHomeIsBehind) {
   const auto lm = test::wallLandmarks(20, 7);
   const HsvMethod hsv;
@@ -148,24 +191,31 @@ TEST(Hsv, MedianAndRansacVariantsResistWrongMatches) {
   const auto lm = test::wallLandmarks(20, 7);
   const Pose cur = pose(-1.5, 0.5, 20);
   const auto data = contaminated(lm, cur);
-  const HomingVector clean = HsvMethod().compute(data.clean);
   HsvOptions median, ransac;
   median.aggregate = Aggregate::Median;
   ransac.outlier_rejection = OutlierRejection::Ransac;
+  // Each aggregate against itself on the correct matches alone (the median of parallax-spread
+  // rotation terms differs from their mean by a few degrees at this pose).
+  const HomingVector clean = HsvMethod().compute(data.clean);
+  const HomingVector clean_med = HsvMethod(median).compute(data.clean);
   const HomingVector vm = HsvMethod().compute(data.dirty.input);
   const HomingVector vmed = HsvMethod(median).compute(data.dirty.input);
   const HomingVector vr = HsvMethod(ransac).compute(data.dirty.input);
   ASSERT_TRUE(vm.ok() && vmed.ok() && vr.ok());
-  auto err = [&](const HomingVector& v) {
-    return std::make_pair(test::angleErrorDeg(*v.heading_change, *clean.heading_change),
-                          std::abs(*v.distance - *clean.distance));
+  auto err = [&](const HomingVector& v, const HomingVector& ref = HomingVector{}) {
+    const HomingVector& c = ref.heading_change ? ref : clean;
+    return std::make_pair(test::angleErrorDeg(*v.heading_change, *c.heading_change),
+                          std::abs(*v.distance - *c.distance));
   };
   std::printf(
       "[ measured ] HSV with 30%% wrong matches, error vs clean (deg, m): mean %.2f %.3f, median %.2f %.3f, "
       "ransac %.4f %.4f\n",
-      err(vm).first, err(vm).second, err(vmed).first, err(vmed).second, err(vr).first, err(vr).second);
-  EXPECT_GT(err(vm).first, 5.0);
-  EXPECT_LT(err(vmed).first, err(vm).first / 3);
+      err(vm).first, err(vm).second, err(vmed, clean_med).first, err(vmed, clean_med).second, err(vr).first,
+      err(vr).second);
+  EXPECT_GT(err(vm).first, 2.0);
+  EXPECT_GT(err(vm).second, 0.2);
+  EXPECT_LT(err(vmed, clean_med).first, err(vm).first / 3);
+  EXPECT_LT(err(vmed, clean_med).second, 0.7 * err(vm).second);
   EXPECT_LT(err(vr).first, 1e-6);  // perfect inliers: RANSAC recovers the clean estimate exactly
   EXPECT_LT(err(vr).second, 1e-6);
   for (size_t i = 0; i < data.dirty.wrong.size(); ++i) {

@@ -160,5 +160,47 @@ TEST(SonarHistogramOptions, CheckRejectsImpossibleValues) {
   EXPECT_NE(o.check().find("side_clearance"), std::string::npos);
 }
 
+// The body clearance (VFH+ enlargement): a near echo blocks widely, a far one narrowly,
+// where the paper's angular clearance blocks the same angle whatever the range.
+TEST(SonarHistogram, BodyClearanceWidensNearEchoesAndNarrowsFarOnes) {
+  const SonarConfig c = ring({90});
+  SonarHistogramOptions body;
+  body.clearance = SonarClearance::Body;
+  body.robot_radius = 0.25;
+  body.margin = 0.05;
+  SonarRanges near = allFar(), far = allFar();
+  near[0] = 0.45;  // asin(0.3 / 0.45) = 41.8 deg beyond the 15 deg half beam
+  far[0] = 1.4;    // asin(0.3 / 1.4) = 12.4 deg
+  const SonarHistogram near_angular(c, near), near_body(c, near, body);
+  const SonarHistogram far_angular(c, far), far_body(c, far, body);
+  // Occupied bins: the beam alone (angular), the beam plus the enlargement (body).
+  EXPECT_GT(h(near_angular, 90), 0.0);
+  EXPECT_EQ(h(near_angular, 74), 0.0);
+  EXPECT_GT(h(near_body, 90 - 15 - 41), 0.0);
+  EXPECT_EQ(h(near_body, 90 - 15 - 43), 0.0);
+  EXPECT_GT(h(far_body, 90 - 15 - 12), 0.0);
+  EXPECT_EQ(h(far_body, 90 - 15 - 13), 0.0);
+  // Angular: 22.5 deg free on each side of the heading, at any range.
+  EXPECT_FALSE(near_angular.admissible(deg2rad(60)));
+  EXPECT_FALSE(far_angular.admissible(deg2rad(60)));
+  EXPECT_TRUE(near_angular.admissible(deg2rad(50)));
+  // Body: 40 deg from a 0.45 m echo would graze the robot; 60 deg from a 1.4 m one is clear.
+  EXPECT_FALSE(near_body.admissible(deg2rad(40)));
+  EXPECT_TRUE(near_body.admissible(deg2rad(30)));
+  EXPECT_TRUE(far_body.admissible(deg2rad(60)));
+  EXPECT_FALSE(far_body.admissible(deg2rad(70)));
+  // An echo closer than the radius blocks the whole half circle on its side.
+  SonarRanges touching = allFar();
+  touching[0] = 0.2;
+  const SonarHistogram t(c, touching, body);
+  EXPECT_FALSE(t.admissible(deg2rad(-10)));
+  EXPECT_TRUE(t.admissible(deg2rad(-20)));
+  EXPECT_EQ(toString(SonarClearance::Body), "body");
+  EXPECT_EQ(sonarClearanceFromString("angular"), SonarClearance::Angular);
+  EXPECT_FALSE(sonarClearanceFromString("wide"));
+  body.robot_radius = -1;
+  EXPECT_NE(body.check().find("robot_radius"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hl

@@ -4,3 +4,10 @@ hominglab_add_test(playback_test
   DEPS hl_playback hl_eval hl_sim hl_dataset
   LABELS playback
   TIMEOUT 900)
+
+# RHSV against HSV on level free ground, closed loop from 12 starts.
+hominglab_add_test(playback_rhsv_level_test
+  SOURCES rhsv_level_test.cpp
+  DEPS hl_playback hl_sim
+  LABELS playback
+  TIMEOUT 900)

@@ -61,11 +61,11 @@ TEST(Playback, HsvConvergesInTheLab) {
   EXPECT_EQ(r.collisions, 0);
   EXPECT_LT(r.final_error, distance(start, home));
   EXPECT_LT(r.final_error, 0.6);
-  EXPECT_EQ(r.stop_reason, "converged");
+  EXPECT_EQ(r.stop_reason, "stop-rule");
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.steps[0].matches, 20);
   EXPECT_GT(r.initial_seconds, 0.0);
-  // One path pose per move plus the start: every step moved, the converged last one too
+  // One path pose per move plus the start: every step moved, the last one too
   // (Algorithm 1 is a do-while loop: the last comparison's motion is executed).
   EXPECT_EQ(r.path.size(), r.steps.size() + 1);
   EXPECT_GT(std::abs(r.steps.back().drive) + std::abs(r.steps.back().rotate), 0.0);
@@ -113,7 +113,7 @@ TEST(Playback, RhsvEnclosedIsBlocked) {
   eo.render.supersample = 1;
   const WorldEnvironment pen(w, simStripSpec(96, 72), eo);
   PlaybackOptions o = options("rhsv", 3);
-  o.homing.rhsv.hsv.dtol = 0.001;  // never "converged": the vector must be driven
+  o.homing.rhsv.hsv.dtol = 0.001;  // the stop rule never holds: the vector must be driven
   o.homing.rhsv.hsv.tol = 1e-4;
   o.homing.rhsv.near_start = 0.1;
   const PlaybackRun r = run(pen, Pose{.x = 0.3, .y = 0.0}, Pose{.x = -0.3, .y = 0.05}, o);
@@ -132,7 +132,7 @@ TEST(Playback, CompassMethodOnTheGridDatabase) {
   const PlaybackRun r = runPlayback(grid, grid.observeSnapshot(h), *h.ground_truth, start, options("alv", 25), nullptr);
   EXPECT_LT(r.final_error, 0.5 * distance(start, *h.ground_truth));
   EXPECT_EQ(r.collisions, 0);
-  EXPECT_EQ(r.stop_reason, "converged");
+  EXPECT_EQ(r.stop_reason, "at-home-view");
   ASSERT_GE(r.steps.size(), 3u);
   EXPECT_EQ(r.steps[0].source, "g_0_1");
   EXPECT_EQ(r.steps.back().source, "g_5_8");  // shown the home snapshot itself
@@ -153,7 +153,7 @@ TEST(Playback, DepthMethodWithoutDepthFails) {
   PlaybackOptions o = options("hsv", 10);
   o.max_failures = 2;
   const PlaybackRun r = runPlayback(grid, grid.observeSnapshot(h), *h.ground_truth, Pose{.x = 0, .y = -1}, o, nullptr);
-  EXPECT_EQ(r.stop_reason, "failed");
+  EXPECT_EQ(r.stop_reason, "lost-matches");
   ASSERT_EQ(r.steps.size(), 2u);
   EXPECT_FALSE(r.steps[0].vector.ok());
   EXPECT_EQ(r.path.size(), 1u);

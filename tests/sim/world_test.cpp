@@ -1,11 +1,13 @@
 #include "sim/world.h"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "geometry/angles.h"
 #include "sim/raycast.h"
+#include "sim/views.h"
 
 namespace hl {
 namespace {
@@ -32,7 +34,7 @@ double clearance(const World& w, const Eigen::AlignedBox2d& area) {
 }
 
 TEST(Worlds, NamesAndErrors) {
-  EXPECT_EQ(worldNames(), (std::vector<std::string>{"lab", "clutter", "field", "room-grid"}));
+  EXPECT_EQ(worldNames(), (std::vector<std::string>{"lab", "clutter", "clutter-lab", "field", "room-grid"}));
   for (const auto& n : worldNames()) {
     const World w = makeWorld(n, 2);
     EXPECT_EQ(w.name, n);
@@ -73,6 +75,66 @@ TEST(Worlds, LabIsAClosedRoomAroundAFreeOpenArea) {
       ASSERT_TRUE(hit);
       EXPECT_LT(hit->distance, 8.0);
     }
+  }
+}
+
+// Planar distance from p to the nearest box or cylinder of w.
+double distanceToScene(const World& w, const Eigen::Vector2d& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Box& b : w.boxes) {
+    const Eigen::AlignedBox2d f(b.lo.head<2>(), b.hi.head<2>());
+    d = std::min(d, std::sqrt(f.squaredExteriorDistance(p)));
+  }
+  for (const Cylinder& c : w.cylinders) d = std::min(d, (p - c.centre).norm() - c.radius);
+  return d;
+}
+
+// Whether a 0.25 m disc can drive straight from a to b (sampled every 1 cm).
+bool discDriveFree(const World& w, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const int n = static_cast<int>(std::ceil((b - a).norm() / 0.01));
+  for (int i = 0; i <= n; ++i)
+    if (distanceToScene(w, a + (b - a) * (static_cast<double>(i) / n)) < 0.25) return false;
+  return true;
+}
+
+// Fang & Lyons Fig. 6 as clutter-lab builds it: no straight drive of the robot and no
+// sight line at camera height from the start area to the goal area, a way round exists,
+// and the room stays in view above the screens.
+TEST(Worlds, ClutterLabScreensBlockPathAndViewButNotTheRoom) {
+  const World w = makeWorld("clutter-lab");
+  EXPECT_LT(w.home_area.volume() * 4, w.start_area.volume());  // a much smaller goal area
+  EXPECT_GT(clearance(w, w.home_area), 0.3);
+  EXPECT_GT(clearance(w, w.start_area), 0.3);
+  int lines = 0;
+  for (int i = 0; i <= 6; ++i)
+    for (int j = 0; j <= 12; ++j)
+      for (int k = 0; k <= 4; ++k)
+        for (int l = 0; l <= 4; ++l) {
+          const Eigen::Vector2d s =
+              w.start_area.min() + w.start_area.sizes().cwiseProduct(Eigen::Vector2d(i / 6.0, j / 12.0));
+          const Eigen::Vector2d h =
+              w.home_area.min() + w.home_area.sizes().cwiseProduct(Eigen::Vector2d(k / 4.0, l / 4.0));
+          EXPECT_FALSE(discDriveFree(w, s, h)) << "straight drive from " << s.transpose() << " to " << h.transpose();
+          for (double z : {0.1, 0.4, 0.55}) {  // the camera (0.4 m) and the robot body at the goal
+            const Eigen::Vector3d a(s.x(), s.y(), kSimCameraHeight), b(h.x(), h.y(), z);
+            ASSERT_TRUE(castRay(w, a, (b - a).normalized(), (b - a).norm()))
+                << "free sight line from " << s.transpose() << " to " << h.transpose() << " at " << z;
+          }
+          ++lines;
+        }
+  EXPECT_EQ(lines, 7 * 13 * 25);
+  // The way home: through the east gap, between the rows, round the west screen's end.
+  const std::vector<Eigen::Vector2d> route = {{1.5, 0.0}, {0.0, 0.0}, {0.0, 1.1}, {-1.0, 1.1}, {-1.5, 0.0}};
+  for (size_t k = 1; k < route.size(); ++k) EXPECT_TRUE(discDriveFree(w, route[k - 1], route[k])) << k;
+  // Above the screens the room stays in view: from the start area's centre, facing the goal,
+  // a ray 12 degrees up passes over the screens and ends on the far wall or the furniture.
+  const Eigen::Vector3d eye(w.start_area.center().x(), w.start_area.center().y(), kSimCameraHeight);
+  for (const double bearing : {-20.0, 0.0, 20.0}) {
+    const double b = kPi + deg2rad(bearing), up = deg2rad(12.0);
+    const Eigen::Vector3d dir(std::cos(up) * std::cos(b), std::cos(up) * std::sin(b), std::sin(up));
+    const auto hit = castRay(w, eye, dir);
+    ASSERT_TRUE(hit);
+    EXPECT_GT(hit->distance, 4.0) << "bearing " << bearing;
   }
 }
 
@@ -139,7 +201,7 @@ TEST(Worlds, RoomGridIsTheBielefeldLayoutInsideARoom) {
       }
     }
   }
-  for (const auto& n : {"lab", "clutter", "field"}) EXPECT_FALSE(makeWorld(n).grid) << n;
+  for (const auto& n : {"lab", "clutter", "clutter-lab", "field"}) EXPECT_FALSE(makeWorld(n).grid) << n;
 }
 
 TEST(World, BuilderValidatesAndCountsSurfaces) {
