@@ -1,5 +1,6 @@
 #include "eval/closed_loop_trials.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "dataset/errors.h"
 #include "eval/experiments.h"
 #include "eval/number_format.h"
+#include "features/extractor.h"
 #include "homing/preset.h"
 #include "sim/random.h"
 
@@ -82,6 +84,9 @@ std::string ClosedLoopOptions::check() const {
   if (max_steps < 1) return "max_steps must be >= 1";
   if (!(motion_noise >= 0.0 && motion_noise <= 0.5)) return "motion_noise must be in [0, 0.5]";
   if (!(reach_radius > 0.0)) return "reach_radius must be > 0";
+  if (preset.empty()) return "preset must not be empty";
+  const auto names = extractorNames();
+  if (std::find(names.begin(), names.end(), extractor) == names.end()) return "unknown extractor '" + extractor + "'";
   return "";
 }
 
@@ -93,6 +98,9 @@ std::vector<ExperimentOption> closedLoopOptionList(const ClosedLoopOptions& d, c
       {"max-steps", std::to_string(d.max_steps), "homing steps (views) per run at most", false},
       {"motion-noise", formatShort(d.motion_noise), "relative standard deviation of executed turns and drives", false},
       {"reach-radius", formatShort(d.reach_radius), "m: a run that stops closer than this to home reached it", false},
+      {"preset", d.preset, "options preset of every run: a built-in name (table-4.1, table-4.1-printed) or a file",
+       false},
+      {"features", d.extractor, "feature extractor of every run: sift, sift-upright, orb, akaze", false},
   };
 }
 
@@ -106,6 +114,14 @@ ClosedLoopOptions closedLoopOptions(const ExperimentArgs& a) {
   o.max_steps = static_cast<int>(a.integer("max-steps", 1, 100000));
   o.motion_noise = a.number("motion-noise", 0.0, 0.5);
   o.reach_radius = a.number("reach-radius", 1e-3, 100.0);
+  o.preset = a.text("preset");
+  o.extractor = a.text("features");
+  HomingOptions probe;
+  try {
+    applyNamedPreset(o.preset, probe);  // fail before any trial runs
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("--preset: ") + e.what());
+  }
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
   return o;
 }
@@ -124,12 +140,13 @@ std::uint64_t trialSeed(const ClosedLoopOptions& o, int trial) {
 PlaybackOptions trialPlaybackOptions(const ClosedLoopOptions& o, const std::string& method, int trial) {
   PlaybackOptions p;
   p.method = method;
-  applyNamedPreset("table-4.1", p.homing);
+  applyNamedPreset(o.preset, p.homing);
   p.max_steps = o.max_steps;
   p.motion.turn_sigma = o.motion_noise;
   p.motion.drive_sigma = o.motion_noise;
   p.seed = trialSeed(o, trial);
   p.reach_radius = o.reach_radius;
+  p.features.extractor.name = o.extractor;
   if (const std::string e = p.check(); !e.empty()) throw std::invalid_argument("playback options: " + e);
   return p;
 }

@@ -43,14 +43,16 @@
 namespace hl {
 
 struct ClosedLoopOptions {
-  int trials = 10;             // per condition (seed 000: 10)
-  std::uint64_t seed = 1;      // base of every trial's seed
-  int view_width = 160;        // px, sub-image (strips) or panorama width
-  int view_height = 120;       // px
-  int max_steps = 40;          // homing steps (views) per run
-  double motion_noise = 0.02;  // relative std of executed turns and drives
-  double reach_radius = 0.5;   // m: a run ending closer than this to home reached it
-  std::string check() const;   // empty if valid, else the offending field
+  int trials = 10;                         // per condition (seed 000: 10)
+  std::uint64_t seed = 1;                  // base of every trial's seed
+  int view_width = 160;                    // px, sub-image (strips) or panorama width
+  int view_height = 120;                   // px
+  int max_steps = 40;                      // homing steps (views) per run
+  double motion_noise = 0.02;              // relative std of executed turns and drives
+  double reach_radius = 0.5;               // m: a run ending closer than this to home reached it
+  std::string preset = "table-4.1";        // options preset of every run (table-4.1-printed: the printed stop rule)
+  std::string extractor = "sift-upright";  // features of every run (Fang & Lyons: plain "sift")
+  std::string check() const;               // empty if valid, else the offending field
 };
 
 // The shared options as registry entries (defaults from `d`; `view_help` says what the
@@ -65,9 +67,9 @@ std::pair<int, int> unitOf(const std::string& name, int unit, int trials, size_t
 // hashCombine(seed, trial): the seed of trial `trial` (all conditions).
 std::uint64_t trialSeed(const ClosedLoopOptions& o, int trial);
 
-// Playback options of one trial: `method`, the Table 4.1 preset (seed 000's gains and
+// Playback options of one trial: `method`, the preset (table-4.1: Fang & Lyons' gains and
 // tolerances for hsv and rhsv; other methods keep their defaults), max_steps, the motion
-// noise on turns and drives, and the trial's seed.
+// noise on turns and drives, the reach radius and the trial's seed.
 PlaybackOptions trialPlaybackOptions(const ClosedLoopOptions& o, const std::string& method, int trial);
 
 // A point uniform in `box` (two draws).

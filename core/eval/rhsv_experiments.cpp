@@ -21,6 +21,7 @@ ClosedLoopOptions tiltDefaults() {
   ClosedLoopOptions o;
   o.trials = 30;  // the paper's 10 have little power against an effect of this size; its 10 are reported too
   o.max_steps = 30;
+  o.extractor = "sift";  // Fang & Lyons match SIFT features (upright SIFT is the omnidirectional papers')
   return o;
 }
 
@@ -32,6 +33,7 @@ std::string baseCondition(const std::string& condition) {
 ClosedLoopOptions clutterDefaults() {
   ClosedLoopOptions o;
   o.max_steps = 60;  // the way round the barriers is long
+  o.extractor = "sift";
   return o;
 }
 

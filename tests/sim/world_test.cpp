@@ -102,7 +102,7 @@ bool discDriveFree(const World& w, const Eigen::Vector2d& a, const Eigen::Vector
 // and the room stays in view above the screens.
 TEST(Worlds, ClutterLabScreensBlockPathAndViewButNotTheRoom) {
   const World w = makeWorld("clutter-lab");
-  EXPECT_LT(w.home_area.volume() * 4, w.start_area.volume());  // a much smaller goal area
+  EXPECT_LT(w.home_area.volume() * 8, w.start_area.volume());  // a much smaller goal area
   EXPECT_GT(clearance(w, w.home_area), 0.3);
   EXPECT_GT(clearance(w, w.start_area), 0.3);
   int lines = 0;
@@ -123,14 +123,14 @@ TEST(Worlds, ClutterLabScreensBlockPathAndViewButNotTheRoom) {
           ++lines;
         }
   EXPECT_EQ(lines, 7 * 13 * 25);
-  // The way home: through the east gap, between the rows, round the west screen's end.
-  const std::vector<Eigen::Vector2d> route = {{1.5, 0.0}, {0.0, 0.0}, {0.0, 1.1}, {-1.0, 1.1}, {-1.5, 0.0}};
+  // The way home: through the east gap, along the corridor, round the west screen's end.
+  const std::vector<Eigen::Vector2d> route = {{1.5, 0.0}, {0.0, 0.0}, {0.0, 1.1}, {-1.1, 1.1}, {-1.5, 0.0}};
   for (size_t k = 1; k < route.size(); ++k) EXPECT_TRUE(discDriveFree(w, route[k - 1], route[k])) << k;
   // Above the screens the room stays in view: from the start area's centre, facing the goal,
-  // a ray 12 degrees up passes over the screens and ends on the far wall or the furniture.
+  // a ray 15 degrees up passes over the screens and ends on the far wall or the furniture.
   const Eigen::Vector3d eye(w.start_area.center().x(), w.start_area.center().y(), kSimCameraHeight);
   for (const double bearing : {-20.0, 0.0, 20.0}) {
-    const double b = kPi + deg2rad(bearing), up = deg2rad(12.0);
+    const double b = kPi + deg2rad(bearing), up = deg2rad(15.0);
     const Eigen::Vector3d dir(std::cos(up) * std::cos(b), std::cos(up) * std::sin(b), std::sin(up));
     const auto hit = castRay(w, eye, dir);
     ASSERT_TRUE(hit);
