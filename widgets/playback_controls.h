@@ -6,7 +6,7 @@
 //
 //   auto* controls = new hl::PlaybackControls;
 //   controls->setStepCount(static_cast<int>(run.steps.size()));
-//   controls->setLabel("rhsv in world lab — converged");
+//   controls->setLabel("rhsv in world lab — stop-rule, reached home (0.22 m from home, radius 0.50 m)");
 //   connect(controls, &hl::PlaybackControls::stepChanged, map, &MapView::showStep);
 //
 // Steps are 0-based (0 .. stepCount() - 1); the label counts from 1 as people do.

@@ -109,7 +109,7 @@ int runField(const std::vector<std::string>& args, Io io) {
                return s;
              }())
       ->capture_default_str();
-  app.add_option("--preset", preset, "options preset: a built-in name (table-4.1) or a preset file");
+  app.add_option("--preset", preset, "options preset: a built-in name (table-4.1, table-4.1-printed) or a preset file");
   app.add_option("--out,-o", out, "CSV of the rows (one per home, cell and method); the JSON summary goes next to it")
       ->capture_default_str();
   app.add_option("--plot", plot,

@@ -13,10 +13,10 @@
 #include "feature_flags.h"
 #include "features/pair_matching.h"
 #include "geometry/angles.h"
-#include "hominglab/version.h"
 #include "homing/comparison.h"
 #include "homing/preset.h"
 #include "homing/registry.h"
+#include "hominglab/version.h"
 #include "parse.h"
 #include "snapshot_lookup.h"
 
@@ -56,7 +56,8 @@ void printTable(const std::vector<MethodResult>& rows, bool truth, std::ostream&
     if (truth) {
       const auto& e = r.errors;
       o << std::setw(12) << fixed(e ? e->direction : std::nullopt, 1, deg) << std::setw(13)
-        << fixed(e ? e->heading_change : std::nullopt, 1, deg) << std::setw(12) << fixed(e ? e->distance : std::nullopt, 3);
+        << fixed(e ? e->heading_change : std::nullopt, 1, deg) << std::setw(12)
+        << fixed(e ? e->distance : std::nullopt, 3);
     }
     if (!v.ok()) o << "  " << v.reason;
     o << "\n";
@@ -115,15 +116,17 @@ int allPairs(const Dataset& ds, const std::vector<std::string>& names, const Hom
   std::vector<const Snapshot*> snaps;
   for (const auto& s : ds.snapshots)
     if (s.ground_truth) snaps.push_back(&s);
-  if (snaps.size() < 2) throw std::invalid_argument("--all-pairs: dataset " + ds.root.string() +
-                                                    " has fewer than two snapshots with ground truth");
+  if (snaps.size() < 2)
+    throw std::invalid_argument("--all-pairs: dataset " + ds.root.string() +
+                                " has fewer than two snapshots with ground truth");
   auto cache = openCache(features);
   std::map<std::string, ErrorSummary> sums;
   nlohmann::json rows = nlohmann::json::array();
   if (!json)
     io.out << std::left << std::setw(10) << "home" << std::setw(10) << "current" << std::setw(16) << "method"
-           << std::right << std::setw(7) << "kept" << std::setw(6) << "used" << std::setw(10) << "true_dir" << std::setw(10)
-           << "err_dir" << std::setw(11) << "true_head" << std::setw(10) << "err_head" << "\n";
+           << std::right << std::setw(7) << "kept" << std::setw(6) << "used" << std::setw(10) << "true_dir"
+           << std::setw(10) << "err_dir" << std::setw(11) << "true_head" << std::setw(10) << "err_head"
+           << "\n";
   for (const Snapshot* h : snaps)
     for (const Snapshot* c : snaps) {
       if (h == c) continue;
@@ -199,12 +202,16 @@ int runHome(const std::vector<std::string>& args, Io io) {
                                  "every ordered pair of snapshots with ground truth: one row per pair and method,\n"
                                  "then the median, mean and largest errors per method");
   pairs_opt->excludes(home_opt)->excludes(current_opt);
-  app.add_option("--method", method, "a method, a comma-separated list, or all: " + [] {
-    std::string s;
-    for (const auto& n : methodNames()) s += (s.empty() ? "" : ", ") + n;
-    return s;
-  }())->capture_default_str();
-  app.add_option("--preset", preset, "options preset: a built-in name (table-4.1) or a preset file");
+  app.add_option(
+         "--method", method,
+         "a method, a comma-separated list, or all: " +
+             [] {
+               std::string s;
+               for (const auto& n : methodNames()) s += (s.empty() ? "" : ", ") + n;
+               return s;
+             }())
+      ->capture_default_str();
+  app.add_option("--preset", preset, "options preset: a built-in name (table-4.1, table-4.1-printed) or a preset file");
   app.add_flag("--json", json, "print JSON instead of the table");
   app.add_flag("--imu-from-truth", imu_from_truth,
                "use the ground-truth roll and pitch as the IMU reading (recordings without an IMU)");
@@ -220,7 +227,8 @@ int runHome(const std::vector<std::string>& args, Io io) {
     Dataset ds = loadDataset(dataset, load.options());
     if (imu_from_truth) ds = withTruthTilt(std::move(ds));
     if (all_pairs) return allPairs(ds, names, options, features, json, io);
-    if (home_id.empty() || current_id.empty()) throw CLI::ValidationError("--home and --current (or --all-pairs) are required");
+    if (home_id.empty() || current_id.empty())
+      throw CLI::ValidationError("--home and --current (or --all-pairs) are required");
     const Snapshot& home = findSnapshot(ds, home_id, "--home");
     const Snapshot& current = findSnapshot(ds, current_id, "--current");
     auto cache = openCache(features);

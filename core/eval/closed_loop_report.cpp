@@ -253,7 +253,8 @@ std::string closedLoopSummary(const ClosedLoopSpec& s, const std::vector<TrialRo
     o << "the first " << s.paper_trials << " trials of each condition (the paper's count):\n";
     summaryTable(o, s, firstTrials(rows, s.paper_trials));
   }
-  o << "var/n: variance divided by n, as the paper's tables (its p-values reproduce only so); s^2: sample variance\n";
+  o << "var/n: variance divided by n (the paper's Table 4.2 is so: its p-values reproduce only that way); s^2: "
+       "sample variance\n";
   if (!s.paper_finding.empty()) o << "paper: " << s.paper_finding << "\n";
   return o.str();
 }

@@ -2,9 +2,9 @@
 // The report of a closed-loop experiment (rhsv-tilt, rhsv-clutter, omni-structure) from
 // its trial rows: per condition the homing error's mean and variance (mm, mm^2, the units
 // of Fang & Lyons' tables; the variance both as a sample variance and divided by n as
-// theirs), and with ClosedLoopSpec::paper_trials the same for the first trials alone; collisions, arrivals and times;
-// Welch's t-tests between named conditions; the paper's numbers beside ours in the JSON, the terminal table and a bar
-// figure; one track figure per condition.
+// their Table 4.2), and with ClosedLoopSpec::paper_trials the same for the first trials alone; collisions, arrivals and
+// times; Welch's t-tests between named conditions; the paper's numbers beside ours in the JSON, the terminal table and
+// a bar figure; one track figure per condition.
 //
 //   hl::ClosedLoopSpec s;  s.experiment = "rhsv-clutter";  s.conditions = {"hsv", "rhsv"};
 //   s.comparisons = {{"hsv", "rhsv", "error_mm", 0.000171}};
@@ -55,8 +55,8 @@ struct ConditionStats {
   int trials = 0;
   std::optional<Summary> error_mm;
   double error_variance_mm2 = 0.0;         // sample variance, divided by n - 1
-  double error_variance_over_n_mm2 = 0.0;  // divided by n: how Fang & Lyons' tables give it (their
-                                           // Welch p-values reproduce from their tables only so)
+  double error_variance_over_n_mm2 = 0.0;  // divided by n: how Fang & Lyons' Table 4.2 gives it (its
+                                           // Welch p-values reproduce from the table only so)
   int collided_trials = 0;                 // trials with at least one collision
   int collisions = 0;
   int reached = 0;

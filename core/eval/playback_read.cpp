@@ -1,6 +1,7 @@
 #include "eval/playback_read.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -203,11 +204,22 @@ PlaybackRun readPlaybackRun(const std::filesystem::path& dir) {
   if (collisions < 0 || collisions > 1000000000) j.fail("collisions", "must be a count >= 0");
   run.collisions = static_cast<int>(collisions);
   run.stop_reason = j.str("stop_reason");
-  run.reach_radius = j.number(j.root, "", "reach_radius_m");
-  if (!(run.reach_radius > 0)) j.fail("reach_radius_m", "must be positive");
-  const Json& reached = j.at(j.root, "", "reached_home");
-  if (!reached.is_boolean()) j.fail("reached_home", "expected true or false");
-  run.reached = reached.get<bool>();
+  // Runs written before reach_radius_m and reached_home existed: the options' radius, else
+  // the default, and reached from the final error.
+  run.reach_radius = PlaybackOptions{}.reach_radius;
+  if (j.root.contains("reach_radius_m")) {
+    run.reach_radius = j.number(j.root, "", "reach_radius_m");
+  } else if (j.root.contains("options") && j.root["options"].is_object() &&
+             j.root["options"].contains("reach_radius")) {
+    run.reach_radius = j.number(j.root["options"], "options", "reach_radius");
+  }
+  if (!(run.reach_radius > 0) || !std::isfinite(run.reach_radius)) j.fail("reach_radius_m", "must be positive");
+  run.reached = run.final_error <= run.reach_radius;
+  if (j.root.contains("reached_home")) {
+    const Json& reached = j.root["reached_home"];
+    if (!reached.is_boolean()) j.fail("reached_home", "expected true or false");
+    if (reached.get<bool>() != run.reached) j.fail("reached_home", "contradicts final_error_m and reach_radius_m");
+  }
   run.initial_seconds = j.number(j.root, "", "initial_ms") * 1e-3;
 
   run.steps = readSteps(dir / "trajectory.csv", run.start);

@@ -13,7 +13,9 @@
 //   heading_change and seconds (= method_seconds), matches, sonar, travel, rotate, drive,
 //   collided, error and the five timings. The vector's reason and flags are not saved.
 // - method, environment, home, start, final pose, final_error, path_length, collisions,
-//   stop_reason and initial_seconds from run.json.
+//   stop_reason, reached_home, reach_radius_m and initial_seconds from run.json (a run.json
+//   without the two reach keys, written before they existed, takes the radius of its options
+//   or the default and computes reached; a reached_home that contradicts the error fails).
 // - path: the step poses followed by the final pose. RHSV's short steps between views are not
 //   saved, so for RHSV runs this is a coarser polyline than the run's own path (path_length
 //   stays the JSON's, measured along the full path).

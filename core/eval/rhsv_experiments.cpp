@@ -236,7 +236,9 @@ Experiment rhsvClutterExperiment() {
     const std::string& condition = conditions[static_cast<size_t>(c)];
     const std::string method = condition == "hsv" ? "hsv" : "rhsv";
     PlaybackOptions po = trialPlaybackOptions(o.base, method, t);
-    if (condition == "rhsv-body") po.homing.rhsv.sonar.clearance = SonarClearance::Body;
+    // Each RHSV condition is its clearance model, whatever the preset says.
+    if (method == "rhsv")
+      po.homing.rhsv.sonar.clearance = condition == "rhsv-body" ? SonarClearance::Body : SonarClearance::Angular;
     const WorldEnvironment env = closedLoopEnvironment(o.world, stripSpec(o.base));
     return trialCsvRow(runTrial(env, condition, t, p.home, p.start, po, o.base.reach_radius, ctx));
   };

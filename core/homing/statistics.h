@@ -31,14 +31,14 @@ inline double median(std::vector<double> v) {
   return 0.5 * (lo + hi);
 }
 
-// In (-pi, pi]; 0 for an empty vector or angles that cancel exactly.
+// In (-pi, pi]; 0 for an empty vector or angles that cancel (resultant below 1e-9 per angle).
 inline double circularMean(const std::vector<double>& angles) {
   double s = 0, c = 0;
   for (double a : angles) {
     s += std::sin(a);
     c += std::cos(a);
   }
-  if (s == 0 && c == 0) return 0.0;
+  if (std::hypot(s, c) < 1e-9 * static_cast<double>(angles.size()) || angles.empty()) return 0.0;
   const double m = std::atan2(s, c);
   return m <= -std::numbers::pi ? m + 2 * std::numbers::pi : m;
 }

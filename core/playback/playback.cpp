@@ -245,7 +245,11 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
       break;
     }
     if (!v.ok()) {  // the robot stays where it is; a run gives up after max_failures in a row
-      const bool lost = v.status == HomingStatus::TooFewMatches;
+      // "lost-matches" only when matching itself came up short; matches the method could not
+      // use (no depth, filtered as near) are the method's failure.
+      bool unusable = false;
+      for (const auto& f : v.flags) unusable = unusable || f.has(MatchFlag::NoDepth) || f.has(MatchFlag::FilteredNear);
+      const bool lost = v.status == HomingStatus::TooFewMatches && !unusable;
       finish(++failures >= options.max_failures ? (lost ? "lost-matches" : "method-failed") : "");
       previous_rotate = 0.0;
       moved_since_view = false;

@@ -31,7 +31,7 @@
 //   matching is repeated while its start fails); stop when relative_distance <
 //   `relative_stop`, else like the bearing-only methods.
 // Every run also ends after `max_steps`, on a collision (if stop_on_collision), or when the
-// method fails `max_failures` times in a row ("failed"). Motion noise: a commanded turn r
+// method fails `max_failures` times in a row ("lost-matches" or "method-failed"). Motion noise: a commanded turn r
 // becomes r (1 + N(0, turn_sigma)) + N(0, turn_bias_sigma), a commanded drive t becomes
 // t (1 + N(0, drive_sigma)); the odometry estimate integrates the commands. All randomness
 // comes from one Rng seeded by `seed`, drawn in a fixed order (per step: the observation's
@@ -41,7 +41,7 @@
 //
 // Choices the papers leave open, and deviations (each for the reason given):
 // - A failed vector moves nothing (no paper says what to do); on an unchanged view the next
-//   step usually fails again, so "failed" follows after max_failures.
+//   step usually fails again, so the run ends after max_failures.
 // - Every drive is at most max_step. HSV drives backwards when d < 0 (Algorithm 1 translates
 //   by g_d d). RHSV does the same: its travel direction is the admissible heading closest to
 //   g_a a + pi, and for d < 0 the robot faces away from it and reverses along it (the sonar
@@ -77,8 +77,10 @@
 //   collision     a move touched the scene (with stop_on_collision);
 //   blocked       RHSV: no admissible sonar heading;
 //   left-area     a move left the environment's area;
-//   lost-matches  max_failures failed vectors in a row, the last for too few matches;
-//   method-failed max_failures failed vectors in a row, the last for another reason.
+//   lost-matches  max_failures failed vectors in a row, the last for too few matches from
+//                 the matcher itself;
+//   method-failed max_failures failed vectors in a row, the last for another reason (a
+//                 degenerate geometry, or matches the method cannot use: no depth, near).
 // - The start pose's roll, pitch and height are kept for the whole run (the robot stays on
 //   its terrain); home may be tilted independently (seed 000 Table 4.2: rolled home image).
 
@@ -119,18 +121,18 @@ struct PlaybackOptions {
 
 struct PlaybackStep {
   int step = 0;
-  Pose pose;                                          // true pose when the view was taken (grid: the simulated
-                                                      // position; the view is the nearest cell's)
-  Pose odometry;                                      // odometry estimate then (start = true start pose)
-  std::string source;                                 // grid database: snapshot shown
-  HomingVector vector;                                // flags cleared to keep runs small
-  int matches = 0;                                    // correspondences given to the method
-  std::vector<Correspondence> tracks;                 // with keep_tracks: a tracked step's KLT correspondences
-                                                      // (index = the start match); empty when matched afresh
-  std::optional<SonarRanges> sonar;                   // reading at this step
-  std::optional<double> travel;                       // rad, robot frame: heading actually driven (RHSV: the valley's)
-  double rotate = 0.0;                                // rad, commanded turn (RHSV: sum over its short steps)
-  double drive = 0.0;                                 // m, commanded drive, < 0 backwards (RHSV: sum of short steps)
+  Pose pose;                           // true pose when the view was taken (grid: the simulated
+                                       // position; the view is the nearest cell's)
+  Pose odometry;                       // odometry estimate then (start = true start pose)
+  std::string source;                  // grid database: snapshot shown
+  HomingVector vector;                 // flags cleared to keep runs small
+  int matches = 0;                     // correspondences given to the method
+  std::vector<Correspondence> tracks;  // with keep_tracks: a tracked step's KLT correspondences
+                                       // (index = the start match); empty when matched afresh
+  std::optional<SonarRanges> sonar;    // reading at this step
+  std::optional<double> travel;        // rad, robot frame: heading actually driven (RHSV: the valley's)
+  double rotate = 0.0;                 // rad, commanded turn (RHSV: net turn of its short steps, wrapped)
+  double drive = 0.0;                  // m, commanded drive, < 0 backwards (RHSV: sum of short steps)
   double extract_seconds = 0.0, match_seconds = 0.0;  // wide-baseline matching (step 0: with the home's extraction)
   double track_seconds = 0.0;                         // KLT into this view (tracked runs)
   double method_seconds = 0.0;  // HomingVector::seconds (goedeme-ekf: one EKF update, or the start)
@@ -155,8 +157,8 @@ struct PlaybackRun {
   double initial_seconds = 0.0;  // first step's extraction and matching (seed 001's 858 ms)
 };
 
-// "stop-rule, reached home (0.19 m from home, radius 0.50 m)": the words the CLI, the
-// experiments and the GUI show for a run's outcome.
+// "stop-rule, reached home (0.19 m from home, radius 0.50 m)": the words the CLI and the
+// GUI show for a run's outcome, and run.json's "outcome".
 std::string outcomeText(const PlaybackRun& run);
 
 // Runs one homing from `start` to the home described by `home` (its view and sensors) and

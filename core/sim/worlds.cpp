@@ -119,22 +119,24 @@ World makeClutterWorld(uint64_t seed) {
 //   thick, standing on the floor. The camera is 0.4 m up, so a screen hides the robot at
 //   the goal (and the floor there) from any camera behind it, but only the lower part of
 //   the view: from 0.5 m (the start area's edge) it hides elevations below
-//   atan(0.21 / 0.5) = 23 degrees of the strip's +-26, from 1.5 m below 8 degrees (walls
-//   3 to 6 m away stay in view above 0.8 to 1.2 m, with their posters and the furniture
-//   tops); the ceiling, 2.4 m above the camera, enters the view's +26 degree edge 4.9 m
-//   away. The lab's own clutter world has 1 m barriers instead, which hide nearly all of
-//   the room from its start area.
+//   atan(0.21 / 0.5) = 23 degrees of the strip's +-26, from 1.5 m below 8 degrees (seen over
+//   a screen 1.5 m away, walls 3 to 6 m away stay in view above 0.8 to 1.2 m, with their
+//   posters and the furniture tops); the ceiling, 2.4 m above the camera, enters the view's
+//   +26 degree edge 4.9 m away. From the start area the west wall is seen mainly through the
+//   east row's gap, the side walls and the corners over the screens. The lab's own clutter world has 1 m barriers
+//   instead, which hide nearly all of the room from its start area.
 // - Goal area x in [-1.7, -1.3], y in [-0.2, 0.2] (0.4 m square); start area x in
 //   [1.2, 1.8], y in [-1.2, 1.2] (nine times as large).
 // - West row (x = -0.7): one screen across y in [-0.61, 0.61]. Every sight line from the
-//   start area to the goal area crosses x = -0.7 within |y| <= 0.54, so none is free, and
+//   start area to the goal area crosses x = -0.7 within |y| <= 0.55, so none is free, and
 //   no straight drive of the 0.25 m robot clears it (that needs |y| >= 0.86 there).
 // - East row (x = +0.7): two screens, y in [-1.83, -0.61] and [0.61, 1.83], interleaved with
 //   the west one, so the way home is an S: through the east gap (|y| < 0.61), along the
 //   corridor between the rows, round a west screen end (or round the outside of the east
-//   row). The rows are 1.4 m apart: from the gap's entrance the west screen is about 1.8 m
-//   away, beyond D0 = 1.5 m, so the sonar sees the gap as a valley (with the rows 1 m
-//   apart the west screen filled the gap's direction within D0 and RHSV never entered it).
+//   row). The rows are 1.4 m apart: from the start area's edge (x = 1.2) the west screen is
+//   1.9 m away, beyond D0 = 1.5 m, so the sonar sees the gap as a valley until the robot is
+//   0.4 m from it (with the rows 1 m apart the west screen filled the gap's direction within
+//   D0 and RHSV never entered it).
 //   With the gap in the east row the start area also sees, through it, the far wall above
 //   the west screen: with the west row's gap lined up with the goal instead (a funnel), the
 //   east screens ahead left HSV's eq. 4 distance at 0.16 m from 3.1 m away and every

@@ -27,8 +27,7 @@ done
 "$build/app/cli/hominglab-cli" field "$root/datasets/room-panorama" --home g_0_0 --method alv --no-cache --quiet \
   --out "$tmp/field.csv" --plot "$tmp/field.svg" >/dev/null
 cp "$tmp/field.png" "$here/field-room-alv-corner.png"
-"$build/app/cli/hominglab-cli" playback --world clutter --home 0,-1.5 --start 1.2,-0.3,180 --method rhsv \
-  --preset table-4.1 --no-cache --out "$tmp/run" >/dev/null
-cp "$tmp/run/track.svg" "$here/playback-clutter-rhsv.svg"
+"$build/app/cli/hominglab-cli" experiment rhsv-clutter --quiet --out "$tmp/clutter" >/dev/null
+cp "$tmp/clutter/rhsv-clutter-tracks-rhsv-body.svg" "$here/playback-clutter-rhsv.svg"
 "$build/app/cli/hominglab-cli" experiment rhsv-tilt --quiet --out "$tmp/tilt" >/dev/null
 cp "$tmp/tilt/rhsv-tilt-errors.svg" "$here/rhsv-tilt-errors.svg"

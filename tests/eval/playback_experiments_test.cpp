@@ -223,8 +223,8 @@ TEST(RhsvTilt, RolledConditionsHaveARolledHomeAndTheMethodsCompared) {
     }
   }
   EXPECT_EQ(r.json["tests"].size(), 4u);
-  // The rolled home view shares fewer features with the level current views (upright SIFT
-  // descriptors are not rotation invariant): the mechanism behind Table 4.2.
+  // The rolled home view shares fewer features with the level current views (even plain SIFT,
+  // the experiment's default, keeps only about 70 % of them).
   double level = 0, rolled = 0;
   for (const TrialRow* row : rowsOf(r, "hsv-level")) level += row->mean_matches;
   for (const TrialRow* row : rowsOf(r, "hsv-rolled")) rolled += row->mean_matches;
@@ -246,7 +246,12 @@ TEST(RhsvClutter, RhsvCollidesNoMoreThanHsvAndStartsAcrossTheBarriers) {
   for (const TrialRow* row : rowsOf(r, "hsv")) hsv += row->collisions;
   for (const TrialRow* row : rowsOf(r, "rhsv")) rhsv += row->collisions;
   EXPECT_LE(rhsv, hsv);
-  for (const TrialRow* row : rowsOf(r, "rhsv-body")) EXPECT_EQ(row->method, "rhsv");
+  int body = 0;
+  for (const TrialRow* row : rowsOf(r, "rhsv-body")) {
+    EXPECT_EQ(row->method, "rhsv");
+    body += row->collisions;
+  }
+  EXPECT_LE(body, rhsv);  // the clearance that knows the robot's size collides no more
   EXPECT_EQ(r.json["options"]["world"], "clutter-lab");
   EXPECT_EQ(r.json["summaries"]["hsv"]["collisions"], hsv);
   EXPECT_EQ(r.json["paper"]["conditions"]["rhsv"]["mean_error_mm"], 427.0);

@@ -256,6 +256,28 @@ TEST(PlaybackRead, JsonErrorsNameTheKey) {
   }
 }
 
+// run.json from before reached_home / reach_radius_m: still read, reached from the error and
+// the options' radius (else the default); a reached_home against the numbers is refused.
+TEST(PlaybackRead, RunsWithoutReachKeysAndContradictionsAreHandled) {
+  test::TempDir tmp;
+  writePlaybackRun(tmp.path(), handMade(), grid().env, R"({"reach_radius":0.05})");
+  const std::string good = test::readText(tmp.path() / "run.json");
+  replaceInFile(tmp.path() / "run.json", "\"reached_home\": true,", "");
+  replaceInFile(tmp.path() / "run.json", "\"reach_radius_m\": 0.3,", "");
+  const PlaybackRun old = readPlaybackRun(tmp.path());
+  EXPECT_DOUBLE_EQ(old.reach_radius, 0.05);  // the options' radius
+  EXPECT_FALSE(old.reached);                 // 0.11 m from home
+  test::writeText(tmp.path() / "run.json", good);
+  replaceInFile(tmp.path() / "run.json", "\"reach_radius_m\": 0.3,", "\"reach_radius_m\": 0.1,");
+  try {
+    readPlaybackRun(tmp.path());
+    FAIL() << "accepted reached_home true at 0.11 m with a 0.1 m radius";
+  } catch (const DatasetError& e) {
+    EXPECT_EQ(e.field(), "reached_home");
+    EXPECT_NE(e.message().find("contradicts"), std::string::npos) << e.message();
+  }
+}
+
 TEST(PlaybackRead, MissingFilesAreNamed) {
   test::TempDir tmp;
   writePlaybackRun(tmp.path(), handMade(), grid().env, "");

@@ -5,6 +5,7 @@
 
 #include "dataset/errors.h"
 #include "homing/preset.h"
+#include "homing/preset_fields.h"
 #include "testing.h"
 
 namespace hl {
@@ -100,6 +101,19 @@ TEST(Preset, BuiltinByNameEqualsTheFile) {
   const HomingOptions from_file = loadPreset(test::sourceRoot() / "resources/presets/table-4.1.yaml");
   EXPECT_DOUBLE_EQ(by_name.rhsv.g_c, from_file.rhsv.g_c);
   EXPECT_DOUBLE_EQ(by_name.hsv.tol, from_file.hsv.tol);
+}
+
+// table-4.1-printed: Table 4.1 with Algorithm 1's printed stop rule, the rest the same.
+TEST(Preset, PrintedStopRuleVariant) {
+  HomingOptions table, printed;
+  applyNamedPreset("table-4.1", table);
+  applyNamedPreset("table-4.1-printed", printed);
+  EXPECT_EQ(table.hsv.stop_rule, StopRule::BothWithin);
+  EXPECT_EQ(table.rhsv.hsv.stop_rule, StopRule::BothWithin);
+  EXPECT_EQ(printed.hsv.stop_rule, StopRule::Paper);
+  EXPECT_EQ(printed.rhsv.hsv.stop_rule, StopRule::Paper);
+  printed.hsv.stop_rule = printed.rhsv.hsv.stop_rule = StopRule::BothWithin;
+  EXPECT_EQ(presetText(printed, "x", ""), presetText(table, "x", ""));
 }
 
 TEST(Preset, UnknownNameListsTheBuiltins) {

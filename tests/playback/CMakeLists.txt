@@ -5,9 +5,10 @@ hominglab_add_test(playback_test
   LABELS playback
   TIMEOUT 900)
 
-# RHSV against HSV on level free ground, closed loop from 12 starts.
+# RHSV against HSV on level free ground, closed loop from 12 starts (24 rendered runs: "slow",
+# so the sanitizer stage, which the experiments test already takes through RHSV, skips it).
 hominglab_add_test(playback_rhsv_level_test
   SOURCES rhsv_level_test.cpp
   DEPS hl_playback hl_sim
-  LABELS playback
+  LABELS playback slow
   TIMEOUT 900)

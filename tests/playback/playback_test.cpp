@@ -153,7 +153,7 @@ TEST(Playback, DepthMethodWithoutDepthFails) {
   PlaybackOptions o = options("hsv", 10);
   o.max_failures = 2;
   const PlaybackRun r = runPlayback(grid, grid.observeSnapshot(h), *h.ground_truth, Pose{.x = 0, .y = -1}, o, nullptr);
-  EXPECT_EQ(r.stop_reason, "lost-matches");
+  EXPECT_EQ(r.stop_reason, "method-failed");  // matches there are, without depth
   ASSERT_EQ(r.steps.size(), 2u);
   EXPECT_FALSE(r.steps[0].vector.ok());
   EXPECT_EQ(r.path.size(), 1u);

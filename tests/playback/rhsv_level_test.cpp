@@ -1,6 +1,6 @@
 // Fang & Lyons section 4.1: "in level terrain with no obstacles, HSV and RHSV are the same
 // algorithm". Closed loop in the open lab from starts all round home (ahead, behind, beside,
-// several headings): RHSV must end no farther from home than HSV (plus a small margin), and
+// headings up to nearly 180 degrees off home's): RHSV must end no farther from home than HSV (plus a small margin), and
 // it must not turn round at every step when home is behind it.
 #include <gtest/gtest.h>
 
@@ -56,9 +56,10 @@ TEST(RhsvLevel, NeverWorseThanHsvFromStartsAllRound) {
   struct Start {
     double bearing_deg, range, heading_offset_deg;  // start position relative to home's heading
   };
-  const Start starts[] = {{0, 1.4, 0},    {0, 1.0, 25},     {180, 1.4, 0},  {180, 1.0, -25},
-                          {90, 0.8, 0},   {-90, 0.8, 10},   {45, 1.2, -15}, {135, 1.2, 15},
-                          {-45, 1.2, 30}, {-135, 1.2, -30}, {170, 1.6, 40}, {10, 1.6, -40}};
+  const Start starts[] = {
+      {0, 1.4, 0},    {0, 1.0, 25},   {180, 1.4, 0},  {180, 1.0, -25}, {90, 0.8, 0},
+      {-90, 0.8, 10}, {45, 1.2, -15}, {135, 1.2, 15}, {-45, 1.2, 30},  {-135, 1.2, -30},
+      {170, 1.6, 40}, {10, 1.6, -40}, {0, 1.2, 160},  {180, 1.2, -170}};  // turned nearly round: a near 180 degrees
   int n = 0;
   double hsv_sum = 0, rhsv_sum = 0;
   for (const Start& s : starts) {

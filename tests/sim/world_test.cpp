@@ -105,7 +105,6 @@ TEST(Worlds, ClutterLabScreensBlockPathAndViewButNotTheRoom) {
   EXPECT_LT(w.home_area.volume() * 8, w.start_area.volume());  // a much smaller goal area
   EXPECT_GT(clearance(w, w.home_area), 0.3);
   EXPECT_GT(clearance(w, w.start_area), 0.3);
-  int lines = 0;
   for (int i = 0; i <= 6; ++i)
     for (int j = 0; j <= 12; ++j)
       for (int k = 0; k <= 4; ++k)
@@ -120,21 +119,22 @@ TEST(Worlds, ClutterLabScreensBlockPathAndViewButNotTheRoom) {
             ASSERT_TRUE(castRay(w, a, (b - a).normalized(), (b - a).norm()))
                 << "free sight line from " << s.transpose() << " to " << h.transpose() << " at " << z;
           }
-          ++lines;
         }
-  EXPECT_EQ(lines, 7 * 13 * 25);
   // The way home: through the east gap, along the corridor, round the west screen's end.
   const std::vector<Eigen::Vector2d> route = {{1.5, 0.0}, {0.0, 0.0}, {0.0, 1.1}, {-1.1, 1.1}, {-1.5, 0.0}};
   for (size_t k = 1; k < route.size(); ++k) EXPECT_TRUE(discDriveFree(w, route[k - 1], route[k])) << k;
-  // Above the screens the room stays in view: from the start area's centre, facing the goal,
-  // a ray 15 degrees up passes over the screens and ends on the far wall or the furniture.
+  // Above the screens the room stays in view: from the start area's centre, rays 15 degrees
+  // up, 45 degrees either side of the goal's direction, cross the east row over a screen
+  // (not through the gap) and end on the room's walls 5 m away or more.
   const Eigen::Vector3d eye(w.start_area.center().x(), w.start_area.center().y(), kSimCameraHeight);
-  for (const double bearing : {-20.0, 0.0, 20.0}) {
+  for (const double bearing : {-45.0, 45.0}) {
     const double b = kPi + deg2rad(bearing), up = deg2rad(15.0);
     const Eigen::Vector3d dir(std::cos(up) * std::cos(b), std::cos(up) * std::sin(b), std::sin(up));
+    const double to_row = (0.715 - eye.x()) / dir.x();  // where the ray reaches the east row
+    EXPECT_GT(std::abs(eye.y() + to_row * dir.y()), 0.61) << "bearing " << bearing << " crosses the gap";
     const auto hit = castRay(w, eye, dir);
     ASSERT_TRUE(hit);
-    EXPECT_GT(hit->distance, 4.0) << "bearing " << bearing;
+    EXPECT_GT(hit->distance, 5.0) << "bearing " << bearing;
   }
 }
 

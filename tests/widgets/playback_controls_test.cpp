@@ -126,8 +126,8 @@ TEST(PlaybackControls, PlayAdvancesAndStopsAtTheEnd) {
 
 TEST(PlaybackControls, Label) {
   PlaybackControls c;
-  c.setLabel("rhsv in world lab — converged");
-  EXPECT_EQ(c.label(), "rhsv in world lab — converged");
+  c.setLabel("rhsv in world lab — stop-rule, not home (1.01 m from home, radius 0.50 m)");
+  EXPECT_EQ(c.label(), "rhsv in world lab — stop-rule, not home (1.01 m from home, radius 0.50 m)");
 }
 
 }  // namespace
