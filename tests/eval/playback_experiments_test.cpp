@@ -342,6 +342,26 @@ TEST(PlaybackExperiments, RegisteredWithTheirOptionsAndUnits) {
     EXPECT_THROW(e->run_unit(a, e->units(a), {}), std::invalid_argument) << name;  // past the last unit
   }
   EXPECT_EQ(defaultArgs(*findExperiment("rhsv-tilt")).values.at("roll"), "20");
+  // The new options: a bad value fails before any trial runs, naming what is wrong.
+  const struct {
+    const char *experiment, *option, *value, *says;
+  } bad[] = {{"rhsv-tilt", "starts", "sideways", "starts"},
+             {"rhsv-clutter", "world", "moon", "world"},
+             {"rhsv-tilt", "preset", "table-9.9", "--preset"},
+             {"rhsv-clutter", "features", "surf", "extractor"},
+             {"bon-fields", "compass-reading", "both", "--compass-reading"}};
+  for (const auto& b : bad) {
+    const Experiment* e = findExperiment(b.experiment);
+    ASSERT_NE(e, nullptr);
+    ExperimentArgs a = defaultArgs(*e);
+    a.values[b.option] = b.value;
+    try {
+      e->units(a);
+      ADD_FAILURE() << b.experiment << " accepted --" << b.option << " " << b.value;
+    } catch (const std::invalid_argument& x) {
+      EXPECT_NE(std::string(x.what()).find(b.says), std::string::npos) << x.what();
+    }
+  }
 }
 
 }  // namespace
