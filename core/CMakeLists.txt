@@ -1,4 +1,5 @@
 # One target per core module. No Qt, no VTK here (tests/house checks it).
+add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(jobs)
 add_subdirectory(dataset)

@@ -18,6 +18,7 @@ hominglab_add_library(hl_widgets
     map_painter.cpp
     map_view.cpp
     match_category.cpp
+    option_table_form.cpp
     options_form.cpp
     options_panel.cpp
     playback_controls.cpp

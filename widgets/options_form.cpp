@@ -72,7 +72,7 @@ bool parseFormValue(const FormField& f, const std::string& text, FormValue* out)
 OptionsForm::OptionsForm(std::vector<FormField> fields, std::function<std::string()> check, QWidget* parent)
     : QWidget(parent), fields_(std::move(fields)), check_(std::move(check)) {
   auto* outer = new QVBoxLayout(this);
-  auto* form = new QFormLayout;
+  auto* form = form_ = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   outer->addLayout(form);
   for (size_t i = 0; i < fields_.size(); ++i) {
@@ -164,6 +164,7 @@ void OptionsForm::validate() {
     marked_[i] = bad;
     editors_[i]->setStyleSheet(bad ? kInvalidStyle : "");
     editors_[i]->setToolTip(bad ? error_ : f.tooltip);
+    form_->setRowVisible(static_cast<int>(i), !f.shown || f.shown());
   }
   message_->setText(error_);
   message_->setVisible(!error_.isEmpty());
@@ -173,6 +174,12 @@ bool OptionsForm::marked(const std::string& key) const {
   for (size_t i = 0; i < fields_.size(); ++i)
     if (fields_[i].key == key) return marked_[i];
   return false;
+}
+
+bool OptionsForm::shown(const std::string& key) const {
+  for (size_t i = 0; i < fields_.size(); ++i)
+    if (fields_[i].key == key) return !fields_[i].shown || fields_[i].shown();
+  return true;
 }
 
 QWidget* OptionsForm::editor(const std::string& key) const {

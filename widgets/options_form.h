@@ -29,6 +29,7 @@
 
 #include "geometry/angles.h"
 
+class QFormLayout;
 class QLabel;
 
 namespace hl {
@@ -52,6 +53,7 @@ struct FormField {
   std::function<FormValue()> get;    // current value, in the shown unit
   std::function<void(const FormValue&)> set;
   std::function<bool()> implicated;  // optional: takes part in the current check() failure
+  std::function<bool()> shown;       // optional: false hides the row (an option that does not apply now)
 };
 
 // Text of a value for settings and fingerprints: shortest round-trip numbers, true/false.
@@ -124,6 +126,7 @@ class FormBinder {
         std::move(f), [ref](const T& o) -> FormValue { return std::string(ref(o)); },
         [ref](T& o, const FormValue& x) { ref(o) = std::get<std::string>(x); });
   }
+  T* value() const { return value_; }
   // The section's check() over the bound value, for OptionsForm.
   std::function<std::string()> check() const {
     return [v = value_, c = check_] { return c(*v); };
@@ -156,6 +159,8 @@ class OptionsForm : public QWidget {
   // True when the field is marked invalid.
   bool marked(const std::string& key) const;
   const std::vector<FormField>& fields() const { return fields_; }
+  // False when the field's row is hidden (FormField::shown), true otherwise.
+  bool shown(const std::string& key) const;
   // The editor of a field (also findChild by its key), nullptr if none.
   QWidget* editor(const std::string& key) const;
   // "key=value" lines of every field: equal values give equal text.
@@ -172,6 +177,7 @@ class OptionsForm : public QWidget {
 
   std::vector<FormField> fields_;
   std::function<std::string()> check_;
+  QFormLayout* form_;
   std::vector<QWidget*> editors_;
   std::vector<bool> marked_;
   QLabel* message_;

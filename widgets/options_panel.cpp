@@ -12,11 +12,12 @@
 #include <QToolBox>
 #include <QVBoxLayout>
 
-#include "features/extractor.h"
+#include "features/feature_option_tables.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
-#include "homing/registry.h"
-#include "widgets/options_form.h"
+#include "playback/playback_option_table.h"
+#include "util/option_builders.h"
+#include "widgets/option_table_form.h"
 
 namespace hl {
 
@@ -24,128 +25,6 @@ namespace {
 
 using Binder = FormBinder<PlaybackOptions>;
 const QString kFromFile = QStringLiteral("From file…");
-const QString kDeg = QStringLiteral("°");
-const QString kM = QStringLiteral(" m");
-const QString kPx = QStringLiteral(" px");
-
-#define HL_REF(expr) \
-  [](auto& o) -> auto& { return expr; }
-
-std::vector<FormField> extractorFields(const Binder& b) {
-  return {
-      b.choice("extractor.name", "Extractor", HL_REF(o.features.extractor.name), extractorNames()),
-      b.integer("extractor.max_features", "Max features (0 = all)", HL_REF(o.features.extractor.max_features), 0,
-                INT_MAX),
-      b.integer("extractor.sift_octave_layers", "SIFT octave layers", HL_REF(o.features.extractor.sift_octave_layers),
-                0, 100),
-      b.number("extractor.sift_contrast_threshold", "SIFT contrast threshold",
-               HL_REF(o.features.extractor.sift_contrast_threshold), {}, 0, 10, 5),
-      b.number("extractor.sift_edge_threshold", "SIFT edge threshold", HL_REF(o.features.extractor.sift_edge_threshold),
-               {}, 0, 1000, 3),
-      b.number("extractor.sift_sigma", "SIFT sigma", HL_REF(o.features.extractor.sift_sigma), kPx, 0, 100, 3),
-      b.integer("extractor.orb_levels", "ORB levels", HL_REF(o.features.extractor.orb_levels), 0, 100),
-      b.number("extractor.orb_scale_factor", "ORB scale factor", HL_REF(o.features.extractor.orb_scale_factor), {}, 0,
-               10, 3),
-      b.integer("extractor.orb_fast_threshold", "ORB FAST threshold", HL_REF(o.features.extractor.orb_fast_threshold),
-                0, 1000),
-      b.number("extractor.akaze_threshold", "AKAZE threshold", HL_REF(o.features.extractor.akaze_threshold), {}, 0, 1,
-               6),
-      b.number("extractor.segment_min_gradient", "Segment min gradient",
-               HL_REF(o.features.extractor.segment_min_gradient), {}, 0, 1000, 2),
-      b.integer("extractor.segment_min_length", "Segment min length", HL_REF(o.features.extractor.segment_min_length),
-                0, 10000, kPx),
-      b.integer("extractor.segment_column_step", "Segment column step",
-                HL_REF(o.features.extractor.segment_column_step), 0, 10000, kPx),
-      b.flag("extractor.colour", "Colour moments", HL_REF(o.features.extractor.colour)),
-      b.integer("extractor.seam_margin", "Seam margin", HL_REF(o.features.extractor.seam_margin), 0, 10000, kPx),
-  };
-}
-
-std::vector<FormField> matcherFields(const Binder& b) {
-  return {
-      b.choice("match.matcher", "Matcher", HL_REF(o.features.match.matcher), {"bf", "flann"}),
-      b.number("match.ratio", "Ratio test", HL_REF(o.features.match.ratio), {}, 0, 1, 3),
-      b.flag("match.mutual", "Mutual check", HL_REF(o.features.match.mutual)),
-      b.number("match.max_colour_distance", "Max colour distance (0 = off)",
-               HL_REF(o.features.match.max_colour_distance), {}, 0, 1e6, 3),
-      b.choice("match.geometric", "Geometric check", HL_REF(o.features.match.geometric), {"none", "epipolar"}),
-      b.number("match.epipolar_threshold_deg", "Epipolar threshold", HL_REF(o.features.match.epipolar_threshold_deg),
-               kDeg, 0, 180, 3),
-      b.integer("match.ransac_iterations", "RANSAC iterations", HL_REF(o.features.match.ransac_iterations), 0,
-                10000000),
-      b.integer("match.seed", "Seed", HL_REF(o.features.match.seed), 0, INT_MAX),
-  };
-}
-
-std::vector<FormField> playbackFields(const Binder& b) {
-  return {
-      b.choice("playback.method", "Method", HL_REF(o.method), methodNames()),
-      b.integer("playback.max_steps", "Max steps", HL_REF(o.max_steps), 0, 100000),
-      b.integer("playback.max_failures", "Max failures in a row", HL_REF(o.max_failures), 0, 100000),
-      b.number("playback.step_length", "Step length", HL_REF(o.step_length), kM, 0, 1000, 3),
-      b.number("playback.min_step", "Min step", HL_REF(o.min_step), kM, 0, 1000, 3),
-      b.number("playback.max_step", "Max step", HL_REF(o.max_step), kM, 0, 1000, 3),
-      b.number("playback.sonar_step", "Sonar step (RHSV)", HL_REF(o.sonar_step), kM, 0, 1000, 3),
-      b.number("playback.relative_stop", "Relative stop (goedeme-ekf)", HL_REF(o.relative_stop), {}, 0, 1000, 3),
-      b.flag("playback.track", "Track matches (KLT)", HL_REF(o.track)),
-      b.flag("playback.stop_on_collision", "Stop on collision", HL_REF(o.stop_on_collision)),
-      b.number("playback.motion.turn_sigma", "Turn noise (relative)", HL_REF(o.motion.turn_sigma), {}, 0, 10, 4),
-      b.number("playback.motion.turn_bias_sigma", "Turn bias noise", HL_REF(o.motion.turn_bias_sigma), kDeg, 0, 180, 3,
-               /*degrees=*/true),
-      b.number("playback.motion.drive_sigma", "Drive noise (relative)", HL_REF(o.motion.drive_sigma), {}, 0, 10, 4),
-      b.integer("playback.seed", "Seed", HL_REF(o.seed), 0, INT_MAX),
-  };
-}
-
-#undef HL_REF
-
-// One homing field from the preset table; degrees shown as degrees, the key as the label
-// (the name preset files use) without its unit suffix.
-FormField presetFormField(const Binder& b, const PresetField* pf) {
-  FormField f;
-  f.key = pf->name();
-  std::string label = pf->key;
-  const std::string unit = pf->kind == PresetFieldKind::Degrees  ? "_deg"
-                           : pf->kind == PresetFieldKind::Metres ? "_m"
-                                                                 : "";
-  if (!unit.empty() && label.size() > unit.size() && label.compare(label.size() - unit.size(), unit.size(), unit) == 0)
-    label.resize(label.size() - unit.size());  // the editor shows the unit
-  f.label = QString::fromStdString(label);
-  f.tooltip = QString::fromStdString(pf->name() + " in preset files");
-  const bool degrees = pf->kind == PresetFieldKind::Degrees;
-  switch (pf->kind) {
-    case PresetFieldKind::Number: f.kind = FormFieldKind::Number; break;
-    case PresetFieldKind::Degrees:
-      f.kind = FormFieldKind::Number;
-      f.suffix = kDeg;
-      f.decimals = 3;
-      break;
-    case PresetFieldKind::Metres:
-      f.kind = FormFieldKind::Number;
-      f.suffix = kM;
-      break;
-    case PresetFieldKind::Integer:
-      f.kind = FormFieldKind::Integer;
-      f.min = pf->min;
-      f.max = pf->max;
-      break;
-    case PresetFieldKind::Flag: f.kind = FormFieldKind::Flag; break;
-    case PresetFieldKind::Choice:
-      f.kind = FormFieldKind::Choice;
-      f.choices = pf->choices;
-      break;
-  }
-  return b.bind(
-      std::move(f),
-      [pf, degrees](const PlaybackOptions& o) -> FormValue {
-        FormValue v = pf->get(o.homing);
-        return degrees ? FormValue(rad2deg(std::get<double>(v))) : v;
-      },
-      [pf, degrees](PlaybackOptions& o, const FormValue& v) {
-        pf->set(o.homing, degrees ? FormValue(deg2rad(std::get<double>(v))) : v);
-      });
-}
-
 }  // namespace
 
 OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
@@ -196,9 +75,11 @@ void OptionsPanel::addSection(const QString& title, Group group, OptionsForm* fo
 
 void OptionsPanel::buildFeatureSections() {
   const Binder e(&value_, [](const PlaybackOptions& o) { return o.features.extractor.check(); });
-  addSection(tr("Extractor"), Group::Features, new OptionsForm(extractorFields(e), e.check()));
+  addSection(tr("Extractor"), Group::Features,
+             new OptionsForm(tableFormFields(e, extractorOptionTable(), HL_OPTION(o.features.extractor)), e.check()));
   const Binder m(&value_, [](const PlaybackOptions& o) { return o.features.match.check(); });
-  addSection(tr("Matcher"), Group::Features, new OptionsForm(matcherFields(m), m.check()));
+  addSection(tr("Matcher"), Group::Features,
+             new OptionsForm(tableFormFields(m, matchOptionTable(), HL_OPTION(o.features.match)), m.check()));
 }
 
 void OptionsPanel::buildPlaybackSection() {
@@ -209,15 +90,14 @@ void OptionsPanel::buildPlaybackSection() {
     p.features = {};
     return p.check();
   });
-  addSection(tr("Playback"), Group::Playback, new OptionsForm(playbackFields(b), b.check()));
+  addSection(tr("Playback"), Group::Playback,
+             new OptionsForm(tableFormFields(b, playbackOptionTable(), HL_OPTION(o)), b.check()));
 }
 
 void OptionsPanel::buildHomingSections() {
   for (const std::string& section : presetSections()) {
     const Binder b(&value_, [section](const PlaybackOptions& o) { return checkPresetSection(section, o.homing); });
-    std::vector<FormField> fields;
-    for (const PresetField& pf : presetFields())
-      if (pf.section == section) fields.push_back(presetFormField(b, &pf));
+    std::vector<FormField> fields = tableFormFields(b, presetFields(), HL_OPTION(o.homing), section);
     const QString title = section == "gradient" ? tr("Homing: gradient (grad-aw, grad-nw, grad-kw)")
                                                 : tr("Homing: %1").arg(QString::fromStdString(section));
     addSection(title, Group::Homing, new OptionsForm(std::move(fields), b.check()));

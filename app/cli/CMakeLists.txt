@@ -14,6 +14,8 @@ hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
     match_command.cpp
     merge_command.cpp
     methods_command.cpp
+    option_flags.cpp
+    options_command.cpp
     parse.cpp
     playback_command.cpp
     simulate_command.cpp

@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"extract", "fill the feature cache for a whole dataset, in parallel", runExtract},
     {"match", "match features between a home and a current snapshot; JSON and a drawing", runMatch},
     {"methods", "every homing method with its paper, options section and closed-loop motion", runMethodTable},
+    {"options", "every option with its default, unit, range and source (--set SECTION.KEY=VALUE)", runOptionTable},
     {"home", "homing vectors of one or all methods for a home/current pair", runHome},
     {"bench", "measure speed and quality (bench features)", runBench},
     {"field", "homing vector fields over a grid database: AAE, return ratio, quiver plots", runField},

@@ -40,6 +40,9 @@ int runConvert(const std::vector<std::string>& args, Io io);
 int runExtract(const std::vector<std::string>& args, Io io);
 int runMatch(const std::vector<std::string>& args, Io io);
 int runMethodTable(const std::vector<std::string>& args, Io io);  // "methods"
+int runOptionTable(const std::vector<std::string>& args, Io io);  // "options"
+// docs/options.md: every option table in Markdown.
+std::string optionsReferenceMarkdown();
 int runHome(const std::vector<std::string>& args, Io io);
 int runBench(const std::vector<std::string>& args, Io io);
 int runExperiment(const std::vector<std::string>& args, Io io);

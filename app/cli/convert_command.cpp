@@ -3,7 +3,7 @@
 #include <ostream>
 
 #include "commands.h"
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_convert.h"
 #include "dataset/load.h"
 #include "parse.h"

@@ -97,6 +97,7 @@ int runExtract(const std::vector<std::string>& args, Io io) {
   std::unique_ptr<ProgressLine> progress;
   std::unique_ptr<FeatureCache> cache;
   try {
+    features.flags.apply();
     if (const std::string e = features.extractor.check(); !e.empty())
       throw std::invalid_argument("extractor options: " + e);
     const Dataset ds = loadDataset(dataset, load.options());

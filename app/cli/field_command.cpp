@@ -22,6 +22,7 @@
 #include "eval/journal.h"
 #include "feature_flags.h"
 #include "homing/preset.h"
+#include "homing/preset_fields.h"
 #include "homing/registry.h"
 #include "parse.h"
 #include "snapshot_lookup.h"
@@ -108,12 +109,13 @@ int runField(const std::vector<std::string>& args, Io io) {
   app.add_flag("--json", json, "print the JSON summary instead of the table");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   addLoadOptions(app, load);
+  GridFieldOptions o;
   addFeatureOptions(app, features, true);
+  features.flags.add(app, presetFields(), o.homing, /*dedicated=*/false);
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
   std::unique_ptr<Journal> journal;
   try {
-    GridFieldOptions o;
     if (!shard_text.empty()) {
       const auto [k, n] = parseShard(shard_text, "--shard");
       o.shard = k - 1;
@@ -130,6 +132,7 @@ int runField(const std::vector<std::string>& args, Io io) {
     ReturnRatioOptions rr{rr_step, rr_radius, rr_steps};
     if (std::string e = rr.check(); !e.empty()) throw std::invalid_argument("--rr-*: " + e);
     if (!preset.empty()) applyNamedPreset(preset, o.homing);
+    features.flags.apply();
     o.methods = parseMethodList(method, "--method");
     o.features = features.options();
     o.threads = threads;

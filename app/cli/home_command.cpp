@@ -15,6 +15,7 @@
 #include "geometry/angles.h"
 #include "homing/comparison.h"
 #include "homing/preset.h"
+#include "homing/preset_fields.h"
 #include "homing/registry.h"
 #include "hominglab/version.h"
 #include "parse.h"
@@ -199,11 +200,13 @@ int runHome(const std::vector<std::string>& args, Io io) {
   app.add_flag("--imu-from-truth", imu_from_truth,
                "use the ground-truth roll and pitch as the IMU reading (recordings without an IMU)");
   addLoadOptions(app, load);
+  HomingOptions options;
   addFeatureOptions(app, features, true);
+  features.flags.add(app, presetFields(), options, /*dedicated=*/false);
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
-    HomingOptions options;
     if (!preset.empty()) applyNamedPreset(preset, options);
+    features.flags.apply();
     const auto names = parseMethodList(method, "--method");
     for (const auto& n : names)
       if (std::string e = checkMethodOptions(n, options); !e.empty()) throw std::invalid_argument(e);

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "commands.h"
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"
 #include "parse.h"

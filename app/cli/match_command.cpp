@@ -70,6 +70,7 @@ int runMatch(const std::vector<std::string>& args, Io io) {
   addFeatureOptions(app, features, true);
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
+    features.flags.apply();
     const Dataset ds = loadDataset(dataset, load.options());
     const Snapshot& home = findSnapshot(ds, home_id, "--home");
     const Snapshot& current = findSnapshot(ds, current_id, "--current");

@@ -5,8 +5,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "homing/registry.h"
 
 namespace hl::cli {

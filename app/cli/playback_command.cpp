@@ -13,13 +13,16 @@
 #include "feature_flags.h"
 #include "geometry/angles.h"
 #include "homing/preset.h"
+#include "homing/preset_fields.h"
 #include "homing/registry.h"
 #include "hominglab/version.h"
 #include "parse.h"
 #include "playback/environment.h"
 #include "playback/playback.h"
+#include "playback/playback_option_table.h"
 #include "sim/views.h"
 #include "snapshot_lookup.h"
+#include "util/csv.h"
 
 namespace hl::cli {
 
@@ -107,11 +110,11 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
       "sees the image nearest to its simulated position. Writes trajectory.csv, run.json and track.svg\n"
       "to --out and prints the final homing error, steps, path length, collisions and stop reason."};
   app.name(args.empty() ? "playback" : args[0]);
-  std::string dataset, dataset_opt, world_name, home_text, start_text, method = "hsv", preset, out, view_size;
+  std::string dataset, dataset_opt, world_name, home_text, start_text, preset, out, view_size;
   uint64_t world_seed = 1;
   int supersample = 1, threads = 0;
-  bool json = false, keep_going = false;
-  double turn_bias_deg = 0, imu_noise_deg = 0, compass_noise_deg = 0, sonar_noise = 0;
+  bool json = false;
+  double imu_noise_deg = 0, compass_noise_deg = 0, sonar_noise = 0;
   PlaybackOptions po;
   WorldEnvironmentOptions wo;
   LoadFlags load;
@@ -128,34 +131,10 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
       ->required();
   app.add_option("--start", start_text, "start: a pose x,y[,heading_deg[,roll_deg[,pitch_deg]]], or a snapshot id")
       ->required();
-  app.add_option("--method", method, "homing method: " + methodNamesText())
-      ->check(CLI::IsMember(methodNames()))
-      ->capture_default_str();
   app.add_option("--preset", preset, presetHelp());
   app.add_option("--out,-o", out, "output folder (created if needed)")->required();
   app.add_flag("--json", json, "print the run's JSON summary instead of the text summary");
-  app.add_option("--seed", po.seed, "seed of the motion and sensor noise")->capture_default_str();
   app.add_option("--world-seed", world_seed, "seed of the world's textures")->capture_default_str();
-  app.add_option("--max-steps", po.max_steps, "homing steps (views) at most")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--max-failures", po.max_failures, "consecutive failed vectors before giving up")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--step-length", po.step_length, "m, first drive of bearing-only methods")->capture_default_str();
-  app.add_option("--min-step", po.min_step, "m, bearing-only runs stop when the halved step is shorter")
-      ->capture_default_str();
-  app.add_option("--max-step", po.max_step, "m, longest single drive")->capture_default_str();
-  app.add_option("--sonar-step", po.sonar_step, "m, RHSV's short steps between sonar readings")->capture_default_str();
-  app.add_option("--reach-radius", po.reach_radius, "m, the run reached home when it stops within this of home")
-      ->capture_default_str();
-  app.add_option("--relative-stop", po.relative_stop, "goedeme-ekf: stop when this share of the first estimate is left")
-      ->capture_default_str();
-  app.add_flag("--track", po.track, "track the start's matches by KLT instead of matching every view");
-  app.add_flag("--keep-going", keep_going, "do not stop at a collision");
-  app.add_option("--turn-noise", po.motion.turn_sigma, "relative std of executed turns")->capture_default_str();
-  app.add_option("--turn-bias-deg", turn_bias_deg, "std added to each executed turn, degrees")->capture_default_str();
-  app.add_option("--drive-noise", po.motion.drive_sigma, "relative std of executed drives")->capture_default_str();
   app.add_option("--imu-noise", imu_noise_deg, "world: IMU roll/pitch noise std, degrees")->capture_default_str();
   app.add_option("--compass-noise", compass_noise_deg, "world: compass noise std, degrees")->capture_default_str();
   app.add_option("--sonar-noise", sonar_noise, "world: sonar noise std, m")->capture_default_str();
@@ -172,13 +151,13 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
   addFeatureOptions(
       app, features, true,
       "world: the rendered view, strip (default), pano or rgbd; dataset: a view by name (default: the first)");
+  features.flags.add(app, playbackOptionTable(), po);
+  features.flags.add(app, presetFields(), po.homing, /*dedicated=*/false);
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
     if (!preset.empty()) applyNamedPreset(preset, po.homing);
-    po.method = method;
+    features.flags.apply();
     po.features = features.options();
-    po.motion.turn_bias_sigma = deg2rad(turn_bias_deg);
-    po.stop_on_collision = !keep_going;
     if (std::string e = po.check(); !e.empty()) throw std::invalid_argument(e);
     const JobContext ctx(io.cancel, nullptr);
     const std::string ds_path = dataset_opt.empty() ? dataset : dataset_opt;
@@ -239,29 +218,30 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
     const PlaybackRun run = runPlayback(*env, home, home_pose, start, po, cache.get(), ctx);
     ctx.throwIfCancelled();
 
-    nlohmann::ordered_json opts{{"program", std::string("hominglab-cli ") + kVersion},
-                                {"method", method},
-                                {"preset", preset},
-                                {"home", home_text},
-                                {"start", start_text},
-                                {"home_pose", poseJson(home_pose)},
-                                {"start_pose", poseJson(start)},
-                                {"seed", po.seed},
-                                {"max_steps", po.max_steps},
-                                {"max_failures", po.max_failures},
-                                {"step_length_m", po.step_length},
-                                {"min_step_m", po.min_step},
-                                {"max_step_m", po.max_step},
-                                {"sonar_step_m", po.sonar_step},
-                                {"relative_stop", po.relative_stop},
-                                {"reach_radius", po.reach_radius},
-                                {"track", po.track},
-                                {"stop_on_collision", po.stop_on_collision},
-                                {"turn_noise", po.motion.turn_sigma},
-                                {"turn_bias_deg", turn_bias_deg},
-                                {"drive_noise", po.motion.drive_sigma},
-                                {"extractor", features.extractor.key()},
-                                {"matcher", features.match.key()}};
+    nlohmann::ordered_json opts{
+        {"program", std::string("hominglab-cli ") + kVersion},
+        {"method", po.method},
+        {"preset", preset},
+        {"home", home_text},
+        {"start", start_text},
+        {"home_pose", poseJson(home_pose)},
+        {"start_pose", poseJson(start)},
+        {"seed", po.seed},
+        {"max_steps", po.max_steps},
+        {"max_failures", po.max_failures},
+        {"step_length_m", po.step_length},
+        {"min_step_m", po.min_step},
+        {"max_step_m", po.max_step},
+        {"sonar_step_m", po.sonar_step},
+        {"relative_stop", po.relative_stop},
+        {"reach_radius", po.reach_radius},
+        {"track", po.track},
+        {"stop_on_collision", po.stop_on_collision},
+        {"turn_noise", po.motion.turn_sigma},
+        {"turn_bias_deg", *parseNumber(optionText(playbackOptionTable(), po, "motion.turn_bias_deg"))},
+        {"drive_noise", po.motion.drive_sigma},
+        {"extractor", features.extractor.key()},
+        {"matcher", features.match.key()}};
     for (auto& [k, v] : where.items()) opts[k] = v;
     writePlaybackRun(out, run, *env, opts.dump());
 
@@ -272,7 +252,7 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
     double total = 0;
     for (const auto& s : run.steps) total += s.seconds;
     const double start_error = std::hypot(start.x - home_pose.x, start.y - home_pose.y);
-    io.out << "playback " << method << " in " << run.environment << ": " << outcomeText(run) << " after "
+    io.out << "playback " << po.method << " in " << run.environment << ": " << outcomeText(run) << " after "
            << run.steps.size() << " steps\n"
            << "  final error " << fixed(run.final_error, 3) << " m (start " << fixed(start_error, 3) << " m), path "
            << fixed(run.path_length, 3) << " m, collisions " << run.collisions << "\n"

@@ -6,7 +6,7 @@
 #include <ostream>
 
 #include "commands.h"
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/native_format.h"
 #include "geometry/angles.h"
 #include "parse.h"

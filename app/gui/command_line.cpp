@@ -4,7 +4,7 @@
 
 #include <QCommandLineParser>
 
-#include "dataset/csv.h"
+#include "util/csv.h"
 #include "dataset/load.h"
 
 namespace hl::gui {

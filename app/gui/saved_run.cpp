@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "eval/playback_read.h"
 #include "geometry/angles.h"
 #include "sim/random.h"

@@ -2,7 +2,6 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 hominglab_add_library(hl_dataset
   SOURCES
-    csv.cpp
     dataset.cpp
     image_io.cpp
     import_bielefeld.cpp
@@ -30,6 +29,5 @@ hominglab_add_library(hl_dataset
     view.cpp
     view_cloud.cpp
     view_spec.cpp
-    yaml_util.cpp
-  DEPS hl_geometry hl_jobs opencv_core opencv_imgproc opencv_imgcodecs
+  DEPS hl_util hl_geometry hl_jobs opencv_core opencv_imgproc opencv_imgcodecs
   PRIVATE_DEPS yaml-cpp opencv_calib3d)

@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 
 namespace hl {
 

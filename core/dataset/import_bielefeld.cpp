@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <map>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_side_yaml.h"
 #include "geometry/angles.h"

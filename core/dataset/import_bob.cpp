@@ -3,8 +3,8 @@
 #include <cmath>
 #include <map>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/import_opencv_yaml.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/import_text.h"

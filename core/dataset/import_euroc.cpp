@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_imu.h"
 #include "dataset/import_side_yaml.h"

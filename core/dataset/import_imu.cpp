@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/import_text.h"
 
 namespace hl {

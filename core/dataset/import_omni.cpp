@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_registry.h"
 #include "dataset/import_side_yaml.h"

@@ -1,6 +1,6 @@
 #include "dataset/import_opencv_yaml.h"
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 
 namespace hl {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "dataset/yaml_util.h"
+#include "util/yaml_util.h"
 
 namespace hl {
 

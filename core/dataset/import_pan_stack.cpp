@@ -7,8 +7,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_pattern.h"
 #include "dataset/import_registry.h"

@@ -1,6 +1,6 @@
 #include "dataset/import_rgbd_poses.h"
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/import_text.h"

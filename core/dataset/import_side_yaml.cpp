@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_opencv_yaml.h"
 #include "dataset/import_text.h"
 

@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/view_spec.h"
-#include "dataset/yaml_util.h"
+#include "util/yaml_util.h"
 
 namespace hl {
 

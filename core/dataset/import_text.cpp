@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_imu.h"

@@ -4,7 +4,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_registry.h"
 #include "dataset/safe_path.h"

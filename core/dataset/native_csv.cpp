@@ -4,10 +4,10 @@
 #include <set>
 #include <sstream>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/native_format.h"
-#include "dataset/yaml_util.h"
+#include "util/yaml_util.h"
 #include "geometry/angles.h"
 
 namespace hl {

@@ -2,7 +2,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_text.h"
 #include "dataset/native_format.h"
 

@@ -3,7 +3,7 @@
 #include <unistd.h>
 #include <fstream>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/native_format.h"
 

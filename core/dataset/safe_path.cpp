@@ -1,6 +1,6 @@
 #include "dataset/safe_path.h"
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 
 namespace hl {
 

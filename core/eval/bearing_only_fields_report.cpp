@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/csv.h"
+#include "util/csv.h"
 #include "eval/number_format.h"
 #include "eval/plots.h"
 #include "geometry/angles.h"

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dataset/csv.h"
+#include "util/csv.h"
 
 namespace hl {
 

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "eval/experiments.h"
 #include "eval/number_format.h"
 #include "features/extractor.h"

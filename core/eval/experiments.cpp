@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "dataset/csv.h"
+#include "util/csv.h"
 #include "eval/bearing_only_fields_experiment.h"
 #include "eval/omni_structure_experiment.h"
 #include "eval/rhsv_experiments.h"

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "eval/number_format.h"
 #include "eval/statistics.h"
 #include "eval/svg.h"

@@ -9,13 +9,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dataset/errors.h"
 #include "eval/field_report.h"
 #include "eval/statistics.h"
 #include "geometry/angles.h"
 #include "homing/comparison.h"
+#include "homing/preset_fields.h"
 #include "homing/registry.h"
 #include "jobs/parallel.h"
+#include "util/errors.h"
 
 namespace hl {
 
@@ -30,102 +31,6 @@ std::string exact(double v) {
   o.imbue(std::locale::classic());
   o.precision(17);
   o << v;
-  return o.str();
-}
-
-void put(std::ostringstream& o, const std::string& key, double v) { o << key << '=' << exact(v) << ';'; }
-void put(std::ostringstream& o, const std::string& key, long long v) { o << key << '=' << v << ';'; }
-void put(std::ostringstream& o, const std::string& key, const std::string& v) { o << key << '=' << v << ';'; }
-
-void putRansac(std::ostringstream& o, const std::string& p, const RigidRansacOptions& r) {
-  put(o, p + "iterations", static_cast<long long>(r.iterations));
-  put(o, p + "threshold", r.threshold);
-  put(o, p + "threshold_per_m", r.threshold_per_m);
-  put(o, p + "min_separation", r.min_separation);
-  put(o, p + "seed", static_cast<long long>(r.seed));
-}
-
-void putHsv(std::ostringstream& o, const std::string& p, const HsvOptions& h) {
-  put(o, p + "g_a", h.g_a);
-  put(o, p + "g_d", h.g_d);
-  put(o, p + "tol", h.tol);
-  put(o, p + "dtol", h.dtol);
-  put(o, p + "stop_rule", toString(h.stop_rule));
-  put(o, p + "aggregate", toString(h.aggregate));
-  put(o, p + "outlier_rejection", toString(h.outlier_rejection));
-  put(o, p + "min_matches", static_cast<long long>(h.min_matches));
-  putRansac(o, p + "ransac.", h.ransac);
-}
-
-void putGoedemeRansac(std::ostringstream& o, const std::string& p, const GoedemeRansacOptions& g) {
-  put(o, p + "iterations", static_cast<long long>(g.iterations));
-  put(o, p + "inlier_tolerance", g.inlier_tolerance);
-  put(o, p + "min_elevation", g.min_elevation);
-  put(o, p + "min_parallax", g.min_parallax);
-  put(o, p + "seed", static_cast<long long>(g.seed));
-  put(o, p + "min_matches", static_cast<long long>(g.min_matches));
-  put(o, p + "min_inliers", static_cast<long long>(g.min_inliers));
-}
-
-// Every option the method `name` reads, as text. Only the chosen methods' options enter the
-// fingerprint, so that changing an unused method's option does not invalidate a journal.
-std::string methodOptionsText(const std::string& name, const HomingOptions& h) {
-  std::ostringstream o;
-  o << name << '{';
-  if (name == "hsv") {
-    putHsv(o, "", h.hsv);
-  } else if (name == "rhsv") {
-    putHsv(o, "", h.rhsv.hsv);
-    put(o, "tilt_model", toString(h.rhsv.tilt_model));
-    put(o, "near_filter", static_cast<long long>(h.rhsv.near_filter));
-    put(o, "near_start", h.rhsv.near_start);
-    put(o, "g_c", h.rhsv.g_c);
-    put(o, "sonar.d0", h.rhsv.sonar.d0);
-    put(o, "sonar.valley_floor", h.rhsv.sonar.valley_floor);
-    put(o, "sonar.min_valley_width", h.rhsv.sonar.min_valley_width);
-    put(o, "sonar.side_clearance", h.rhsv.sonar.side_clearance);
-  } else if (name == "argyros") {
-    put(o, "max_pairs", h.argyros.max_pairs);
-    put(o, "seed", static_cast<long long>(h.argyros.seed));
-    put(o, "min_matches", static_cast<long long>(h.argyros.min_matches));
-  } else if (name == "goedeme-ransac") {
-    putGoedemeRansac(o, "", h.goedeme_ransac);
-  } else if (name == "goedeme-ekf") {
-    const GoedemeEkfOptions& e = h.goedeme_ekf;
-    putGoedemeRansac(o, "ransac.", e.ransac);
-    put(o, "map.bearing_sigma", e.map.bearing_sigma);
-    put(o, "map.accel_sigma", e.map.accel_sigma);
-    put(o, "map.turn_sigma", e.map.turn_sigma);
-    put(o, "map.initial_speed", e.map.initial_speed);
-    put(o, "map.initial_speed_sigma", e.map.initial_speed_sigma);
-    put(o, "map.update_iterations", static_cast<long long>(e.map.update_iterations));
-    put(o, "goal.bearing_sigma", e.goal.bearing_sigma);
-    put(o, "goal.iterations", static_cast<long long>(e.goal.iterations));
-    put(o, "init_distance_sigma", e.init_distance_sigma);
-    put(o, "goal_distance_sigma", e.goal_distance_sigma);
-    put(o, "goal_angle_sigma", e.goal_angle_sigma);
-  } else if (name == "alv") {
-    put(o, "min_matches", static_cast<long long>(h.alv.min_matches));
-  } else if (name == "predsearch") {
-    put(o, "search_step", h.predsearch.search_step);
-    put(o, "delta", h.predsearch.delta);
-    put(o, "distance", h.predsearch.distance);
-    put(o, "cost", toString(h.predsearch.cost));
-    put(o, "min_matches", static_cast<long long>(h.predsearch.min_matches));
-  } else if (name.rfind("grad-", 0) == 0) {  // the weighting comes from the name
-    put(o, "kernel_k", h.gradient.kernel_k);
-    put(o, "min_matches", static_cast<long long>(h.gradient.min_matches));
-  } else if (name == "rigid") {
-    putRansac(o, "ransac.", h.rigid.ransac);
-    put(o, "noise.sigma_m", h.rigid.noise.sigma_m);
-    put(o, "noise.sigma_per_m2", h.rigid.noise.sigma_per_m2);
-    put(o, "noise.bearing_sigma", h.rigid.noise.bearing_sigma);
-    put(o, "gate", h.rigid.gate);
-    put(o, "level", static_cast<long long>(h.rigid.level));
-    put(o, "min_matches", static_cast<long long>(h.rigid.min_matches));
-    put(o, "min_inliers", static_cast<long long>(h.rigid.min_inliers));
-  }
-  o << '}';
   return o.str();
 }
 
@@ -266,7 +171,7 @@ std::string gridFieldFingerprint(const Dataset& ds, const std::vector<std::strin
   f << "homes";
   for (const auto& h : homes) f << ' ' << h;
   f << "\nmethods";
-  for (const auto& m : o.methods) f << ' ' << methodOptionsText(m, o.homing);
+  for (const auto& m : o.methods) f << ' ' << methodOptionsFingerprint(m, o.homing);
   f << "\nview " << o.features.view << "\nextractor " << o.features.extractor.key() << "\nmatcher "
     << o.features.match.key() << "\nshard " << o.shard << '/' << o.shards << '\n';
   return f.str();

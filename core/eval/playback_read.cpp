@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/import_text.h"
 #include "geometry/angles.h"
 

@@ -16,6 +16,7 @@ hominglab_add_library(hl_features
     # cache
     feature_blob.cpp
     feature_cache.cpp
+    feature_option_tables.cpp
     # tracking
     klt_tracker.cpp
     # pipeline and quality

@@ -1,14 +1,19 @@
 #include "homing/preset.h"
 
-#include <algorithm>
 #include <fstream>
 #include <sstream>
 
-#include "dataset/errors.h"
-#include "dataset/yaml_util.h"
 #include "homing/preset_fields.h"
+#include "util/option_yaml.h"
+#include "util/errors.h"
+#include "util/yaml_util.h"
 
 namespace hl {
+
+bool isRetiredPresetKey(const std::string& section_key) {
+  // rigid read HSV's inlier thresholds but never used them (its RANSAC gates by covariance).
+  return section_key == "rigid.threshold_m" || section_key == "rigid.threshold_per_m";
+}
 
 std::vector<std::string> presetKeys() {
   std::vector<std::string> keys;
@@ -26,28 +31,12 @@ void applyPresetText(const std::string& text, const std::filesystem::path& file,
   const int version = y.integer(y.required(root, "version", "version"), "version", 1, 1000);
   if (version != 1)
     y.fail(root["version"], "version", "unsupported version " + std::to_string(version) + " (this build reads 1)");
-  HomingOptions o = options;  // all or nothing: `options` changes only if the whole file is valid
-  for (const auto& kv : root) {
-    const std::string section = kv.first.as<std::string>();
-    if (section == "format" || section == "version" || section == "name" || section == "description") continue;
-    const auto sections = presetSections();
-    if (std::find(sections.begin(), sections.end(), section) == sections.end())
-      y.fail(kv.first, section, "unknown section (expected a method name or 'gradient')");
-    if (!kv.second.IsMap()) y.fail(kv.second, section, "expected a mapping of option keys");
-    for (const auto& entry : kv.second) {
-      const std::string key = entry.first.as<std::string>();
-      const std::string field = section + "." + key;
-      const PresetField* match = nullptr;
-      for (const auto& f : presetFields())
-        if (f.section == section && f.key == key) match = &f;
-      if (!match) y.fail(entry.first, field, "unknown option");
-      if (!entry.second.IsScalar())
-        y.fail(entry.second, field, "expected a single value (a number, true/false or a name)");
-      match->set(o, parsePresetValue(*match, entry.second.Scalar(), file, y.lineOf(entry.second)));
-    }
-    if (const std::string e = checkPresetSection(section, o); !e.empty()) y.fail(kv.first, section, e);
-  }
-  options = o;
+  OptionYamlRules<HomingOptions> rules;
+  rules.skip = [](const std::string& k) { return k == "format" || k == "version" || k == "name" || k == "description"; };
+  rules.retired = isRetiredPresetKey;
+  rules.check = checkPresetSection;
+  rules.unknown_section = "unknown section (expected a method name or 'gradient')";
+  applyOptionsYaml(presetFields(), root, y, options, rules);
 }
 
 void applyPreset(const std::filesystem::path& file, HomingOptions& options) {

@@ -38,6 +38,10 @@ std::string presetHelp();
 // `name_or_file` is a built-in preset's name or a path to a preset file.
 void applyNamedPreset(const std::string& name_or_file, HomingOptions& options);
 
+// Keys older presets may hold that no option reads any more (rigid.threshold_m and
+// rigid.threshold_per_m): accepted, checked to be single values, and ignored.
+bool isRetiredPresetKey(const std::string& section_key);
+
 // "section.key" of every field a preset may set (documentation, tests, GUI forms).
 std::vector<std::string> presetKeys();
 

@@ -9,5 +9,6 @@ hominglab_add_library(hl_playback
     home_matcher.cpp
     match_tracker.cpp
     playback.cpp
+    playback_option_table.cpp
     robot.cpp
   DEPS hl_features hl_homing hl_sim hl_dataset hl_geometry hl_jobs hl_nav)

@@ -2,7 +2,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "playback/environment.h"
 

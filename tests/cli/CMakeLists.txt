@@ -28,3 +28,7 @@ hominglab_add_test(cli_merge_test SOURCES merge_command_test.cpp DEPS hl_testing
 add_test(NAME cli_experiment_kill_resumes
   COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_experiment_kill.sh $<TARGET_FILE:hominglab-cli>)
 set_tests_properties(cli_experiment_kill_resumes PROPERTIES TIMEOUT 300)
+
+# The option tables: every field has a row and survives YAML, JSON and command-line round trips.
+hominglab_add_test(cli_option_tables_test SOURCES option_tables_test.cpp DEPS hl_testing_cli CLI11::CLI11)
+target_include_directories(cli_option_tables_test PRIVATE ${HOMINGLAB_SOURCE_ROOT}/app/cli)

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "dataset/csv.h"
+#include "util/csv.h"
 #include "testing.h"
 
 namespace hl {

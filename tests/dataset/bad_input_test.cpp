@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "dataset_fixtures.h"
 #include "testing.h"

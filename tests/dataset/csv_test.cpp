@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

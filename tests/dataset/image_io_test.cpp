@@ -3,7 +3,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "testing.h"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "import_fixtures.h"
 #include "testing.h"

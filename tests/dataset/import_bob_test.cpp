@@ -1,7 +1,7 @@
 // BoB robotics ImageDatabase: the two real samples and written variants.
 #include <gtest/gtest.h>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_bob.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"

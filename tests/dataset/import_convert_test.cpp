@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "cli_runner.h"
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_convert.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dataset/image_io.h"
-#include "dataset/yaml_util.h"
+#include "util/yaml_util.h"
 #include "geometry/angles.h"
 #include "sim/render.h"
 #include "sim/views.h"

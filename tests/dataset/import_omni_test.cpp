@@ -3,7 +3,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_omni.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"

@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_pan_stack.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"

@@ -2,7 +2,7 @@
 // tables, TUM lists. Inputs that fuzzing found are kept here as regression tests.
 #include <gtest/gtest.h>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_bob.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_opencv_yaml.h"

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_imu.h"
 #include "dataset/import_rgbd_poses.h"

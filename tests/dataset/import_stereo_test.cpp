@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_stereo.h"
 #include "dataset/load.h"
 #include "import_fixtures.h"

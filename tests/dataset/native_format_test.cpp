@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "dataset/native_format.h"
 #include "dataset_fixtures.h"

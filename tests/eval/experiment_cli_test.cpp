@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "dataset/csv.h"
+#include "util/csv.h"
 #include "eval/bearing_only_fields_report.h"
 #include "eval/experiments.h"
 #include "eval/journal.h"

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "eval/field_report.h"
 #include "eval/statistics.h"
 #include "geometry/angles.h"

@@ -11,7 +11,7 @@
 #include <map>
 #include <set>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "eval/field_report.h"
 #include "eval/grid_field.h"

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/csv.h"
+#include "util/csv.h"
 #include "eval/closed_loop_report.h"
 #include "eval/closed_loop_trials.h"
 #include "eval/experiments.h"

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "eval/playback_output.h"
 #include "eval/playback_read.h"

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 #include "dataset/import_bob.h"
 #include "dataset/native_format.h"
 

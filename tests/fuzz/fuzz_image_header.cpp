@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/image_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

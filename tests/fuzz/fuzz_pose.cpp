@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_imu.h"
 

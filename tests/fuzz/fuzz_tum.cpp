@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_text.h"
 #include "dataset/import_tum.h"
 

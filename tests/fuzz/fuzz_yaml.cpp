@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/import_bob.h"
 #include "dataset/import_opencv_yaml.h"
 #include "dataset/import_side_yaml.h"

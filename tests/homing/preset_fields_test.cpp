@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
 #include "testing.h"
@@ -19,14 +19,14 @@ HomingOptions table41() {
 }
 
 // A different value of the same type (degrees: a decimal number of degrees, as a form sets).
-PresetFieldValue perturbed(const PresetField& f, const PresetFieldValue& v, int k) {
+OptionValue perturbed(const PresetField& f, const OptionValue& v, int k) {
   switch (f.kind) {
-    case PresetFieldKind::Number:
-    case PresetFieldKind::Metres: return std::get<double>(v) * 1.37 + 0.013 * (k + 1);
-    case PresetFieldKind::Degrees: return deg2rad(12.345 + 0.1 * k);
-    case PresetFieldKind::Integer: return std::get<long long>(v) + 1 + k % 3;
-    case PresetFieldKind::Flag: return !std::get<bool>(v);
-    case PresetFieldKind::Choice: {
+    case OptionKind::Number:
+    case OptionKind::Metres: return std::get<double>(v) * 1.37 + 0.013 * (k + 1);
+    case OptionKind::Degrees: return deg2rad(12.345 + 0.1 * k);
+    case OptionKind::Integer: return std::get<long long>(v) + 1 + k % 3;
+    case OptionKind::Flag: return !std::get<bool>(v);
+    case OptionKind::Choice: {
       const auto& c = f.choices;
       const auto it = std::find(c.begin(), c.end(), std::get<std::string>(v));
       return c[static_cast<size_t>((it - c.begin() + 1)) % c.size()];
@@ -50,17 +50,17 @@ TEST(PresetFields, CoverEveryPresetKeyInOrder) {
     const bool deg = f.key.size() > 4 && f.key.substr(f.key.size() - 4) == "_deg";
     const bool m =
         f.key.size() > 2 && f.key.substr(f.key.size() - 2) == "_m" && f.key.find("_per_m") == std::string::npos;
-    EXPECT_EQ(f.kind == PresetFieldKind::Degrees, deg) << f.name();
-    if (f.kind == PresetFieldKind::Number || f.kind == PresetFieldKind::Metres) {
-      EXPECT_EQ(f.kind == PresetFieldKind::Metres, m) << f.name();
+    EXPECT_EQ(f.kind == OptionKind::Degrees, deg) << f.name();
+    if (f.kind == OptionKind::Number || f.kind == OptionKind::Metres) {
+      EXPECT_EQ(f.kind == OptionKind::Metres, m) << f.name();
     }
-    EXPECT_EQ(f.kind == PresetFieldKind::Choice, !f.choices.empty()) << f.name();
+    EXPECT_EQ(f.kind == OptionKind::Choice, !f.choices.empty()) << f.name();
   }
-  EXPECT_EQ(presetField("rhsv.tol_deg").kind, PresetFieldKind::Degrees);
-  EXPECT_EQ(presetField("hsv.dtol_m").kind, PresetFieldKind::Metres);
-  EXPECT_EQ(presetField("hsv.ransac_threshold_per_m").kind, PresetFieldKind::Number);
-  EXPECT_EQ(presetField("rigid.level").kind, PresetFieldKind::Flag);
-  EXPECT_EQ(presetField("argyros.max_pairs").kind, PresetFieldKind::Integer);
+  EXPECT_EQ(presetField("rhsv.tol_deg").kind, OptionKind::Degrees);
+  EXPECT_EQ(presetField("hsv.dtol_m").kind, OptionKind::Metres);
+  EXPECT_EQ(presetField("hsv.ransac_threshold_per_m").kind, OptionKind::Number);
+  EXPECT_EQ(presetField("rigid.level").kind, OptionKind::Flag);
+  EXPECT_EQ(presetField("argyros.max_pairs").kind, OptionKind::Integer);
   EXPECT_EQ(presetField("predsearch.cost").choices, (std::vector<std::string>{"squared", "absolute"}));
   const std::vector<std::string> sections{"hsv", "rhsv",       "argyros",  "goedeme-ransac", "goedeme-ekf",
                                           "alv", "predsearch", "gradient", "rigid"};
@@ -105,7 +105,7 @@ TEST(PresetFields, ValueTextRoundTripsEveryField) {
     for (size_t i = 0; i < fields.size(); ++i) {
       const PresetField& f = fields[i];
       HomingOptions o = base;
-      for (const PresetFieldValue& v : {f.get(base), perturbed(f, f.get(base), static_cast<int>(i))}) {
+      for (const OptionValue& v : {f.get(base), perturbed(f, f.get(base), static_cast<int>(i))}) {
         f.set(o, v);
         const std::string text = presetValue(o, f.name());
         HomingOptions back;

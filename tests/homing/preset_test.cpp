@@ -3,10 +3,10 @@
 
 #include <algorithm>
 
-#include "dataset/errors.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -82,8 +82,29 @@ TEST(Preset, KeysCoverEveryMethod) {
   const auto keys = presetKeys();
   for (const char* k : {"hsv.g_a", "rhsv.g_c", "rhsv.tilt_model", "argyros.max_pairs", "goedeme-ransac.iterations",
                         "goedeme-ekf.bearing_sigma_deg", "alv.min_matches", "predsearch.cost", "gradient.kernel_k_deg",
-                        "rigid.threshold_m"})
+                        "rigid.gate", "rigid.noise_sigma_m", "rigid.min_separation_m", "hsv.ransac_min_separation_m"})
     EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
+  // rigid never read HSV's inlier thresholds: no longer options, still accepted in old files.
+  for (const char* k : {"rigid.threshold_m", "rigid.threshold_per_m"}) {
+    EXPECT_EQ(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
+    EXPECT_TRUE(isRetiredPresetKey(k));
+  }
+}
+
+TEST(Preset, OldFilesWithRetiredKeysStillLoad) {
+  HomingOptions o;
+  applyPresetText(
+      "format: hominglab-preset\nversion: 1\nrigid:\n  threshold_m: 0.2\n  threshold_per_m: 0.05\n"
+      "  gate: 6.5\n",
+      "old.yaml", o);
+  EXPECT_EQ(o.rigid.gate, 6.5);
+  EXPECT_EQ(presetText(o, "", ""), [] {
+    HomingOptions d;
+    d.rigid.gate = 6.5;
+    return presetText(d, "", "");
+  }());  // the retired values went nowhere
+  EXPECT_THROW(applyPresetText("format: hominglab-preset\nversion: 1\nrigid:\n  threshold_m: [1]\n", "old.yaml", o),
+               DatasetError);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 #include "dataset/load.h"
 #include "playback/collision.h"
 #include "playback/environment.h"

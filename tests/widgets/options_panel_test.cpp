@@ -9,8 +9,10 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 
+#include "features/feature_option_tables.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
+#include "playback/playback_option_table.h"
 #include "testing.h"
 #include "widgets/options_form.h"
 #include "widgets/options_panel.h"
@@ -66,6 +68,50 @@ TEST(OptionsPanel, ShowsEveryPresetFieldAndEverySection) {
   EXPECT_EQ(editor<QDoubleSpinBox>(p, "hsv.tol_deg")->value(), 15.0);  // degrees shown
 }
 
+// Every row of every option table has its editor: the forms are generated from the tables.
+TEST(OptionsPanel, ShowsEveryTableRow) {
+  OptionsPanel p;
+  for (const auto& f : extractorOptionTable())
+    EXPECT_NE(p.findChild<QWidget*>(QString::fromStdString(f.name())), nullptr);
+  for (const auto& f : matchOptionTable()) EXPECT_NE(p.findChild<QWidget*>(QString::fromStdString(f.name())), nullptr);
+  for (const auto& f : playbackOptionTable())
+    EXPECT_NE(p.findChild<QWidget*>(QString::fromStdString(f.name())), nullptr) << f.name();
+  // Help, source and the --set name are the tooltip.
+  const QString tip = editor<QDoubleSpinBox>(p, "hsv.g_a")->toolTip();
+  EXPECT_TRUE(tip.contains("Fang & Lyons 2018, Table 4.1")) << tip.toStdString();
+  EXPECT_TRUE(tip.contains("--set hsv.g_a=VALUE")) << tip.toStdString();
+}
+
+// Only the selected extractor's parameters are shown; the epipolar ones only with epipolar.
+TEST(OptionsPanel, ShowsOnlyTheSelectedExtractorsParameters) {
+  OptionsPanel p;
+  const OptionsForm* extractor = p.forms()[0];
+  const OptionsForm* matcher = p.forms()[1];
+  EXPECT_TRUE(extractor->shown("extractor.sift_sigma"));  // sift-upright, the default
+  EXPECT_FALSE(extractor->shown("extractor.orb_levels"));
+  EXPECT_TRUE(extractor->shown("extractor.max_features"));
+  editor<QComboBox>(p, "extractor.name")->setCurrentText("orb");
+  EXPECT_FALSE(extractor->shown("extractor.sift_sigma"));
+  EXPECT_FALSE(extractor->shown("extractor.akaze_threshold"));
+  EXPECT_TRUE(extractor->shown("extractor.orb_levels"));
+  EXPECT_TRUE(extractor->shown("extractor.seam_margin"));
+  editor<QComboBox>(p, "extractor.name")->setCurrentText("column-segments");
+  EXPECT_TRUE(extractor->shown("extractor.segment_min_length"));
+  EXPECT_FALSE(extractor->shown("extractor.orb_levels"));
+  EXPECT_TRUE(matcher->shown("match.epipolar_threshold_deg"));
+  editor<QComboBox>(p, "match.geometric")->setCurrentText("none");
+  EXPECT_FALSE(matcher->shown("match.epipolar_threshold_deg"));
+  EXPECT_FALSE(matcher->shown("match.seed"));
+  editor<QComboBox>(p, "match.matcher")->setCurrentText("flann");
+  EXPECT_TRUE(matcher->shown("match.seed"));  // FLANN's index seed
+  // setOptions from outside updates the rows too.
+  PlaybackOptions o;
+  o.features.extractor.name = "akaze";
+  p.setOptions(o);
+  EXPECT_TRUE(extractor->shown("extractor.akaze_threshold"));
+  EXPECT_FALSE(extractor->shown("extractor.segment_min_length"));
+}
+
 TEST(OptionsPanel, SetOptionsRoundTrips) {
   OptionsPanel p;
   const PlaybackOptions o = tuned();
@@ -79,7 +125,7 @@ TEST(OptionsPanel, SetOptionsRoundTrips) {
   EXPECT_EQ(editor<QComboBox>(p, "extractor.name")->currentText(), "orb");
   EXPECT_EQ(editor<QSpinBox>(p, "playback.max_steps")->value(), 12);
   EXPECT_TRUE(editor<QCheckBox>(p, "playback.track")->isChecked());
-  EXPECT_DOUBLE_EQ(editor<QDoubleSpinBox>(p, "playback.motion.turn_bias_sigma")->value(), 1.5);
+  EXPECT_DOUBLE_EQ(editor<QDoubleSpinBox>(p, "motion.turn_bias_deg")->value(), 1.5);
 }
 
 TEST(OptionsPanel, EditsReachOptionsWithTheirGroupsSignal) {

@@ -1,12 +1,12 @@
-#include "dataset/yaml_util.h"
+#include "util/yaml_util.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "dataset/csv.h"
-#include "dataset/errors.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 

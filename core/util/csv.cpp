@@ -1,10 +1,10 @@
-#include "dataset/csv.h"
+#include "util/csv.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 
-#include "dataset/errors.h"
+#include "util/errors.h"
 
 namespace hl {
 

@@ -1,0 +1,141 @@
+#pragma once
+// Building an OptionTable: one call per field, with a generic accessor that serves both get
+// and set. Include only where a table is defined.
+//
+//   OptionTable<MatchOptions> t;
+//   OptionTableBuilder<MatchOptions> b(t, "match");
+//   b.number("ratio", HL_OPTION(o.ratio), {.help = "Lowe's ratio test, 1 = off", .source = "Lowe 2004",
+//            .flag = "--ratio"}, 0, 1);
+//   b.choice("matcher", HL_OPTION(o.matcher), {"bf", "flann"}, {.help = "..."});
+//   b.integer("seed", HL_OPTION(o.seed), {}, 0, INT_MAX).applies = [](const auto& o) { ... };
+
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "util/option_table.h"
+
+// An accessor of one member: [](auto& o) -> auto& { return o.member; }.
+#define HL_OPTION(expr) \
+  [](auto& o) -> auto& { return expr; }
+
+namespace hl {
+
+// Designated initialisers name what they set; the default initialisers keep -Wextra quiet.
+struct OptionDoc {
+  std::string help{}, source{}, flag{}, unit{}, label{};
+};
+
+template <class T>
+class OptionTableBuilder {
+ public:
+  OptionTableBuilder(OptionTable<T>& table, std::string section) : table_(table), section_(std::move(section)) {}
+
+  // A double member in its own unit.
+  template <class Ref>
+  OptionField<T>& number(const std::string& key, Ref ref, OptionDoc doc = {},
+                         double lo = -std::numeric_limits<double>::infinity(),
+                         double hi = std::numeric_limits<double>::infinity()) {
+    OptionField<T>& f = add(key, OptionKind::Number, std::move(doc));
+    f.lo = lo;
+    f.hi = hi;
+    bindReal(f, ref);
+    return f;
+  }
+  // A double member in metres (key ends in _m).
+  template <class Ref>
+  OptionField<T>& metres(const std::string& key, Ref ref, OptionDoc doc = {}, double lo = 0.0) {
+    OptionField<T>& f = add(key, OptionKind::Metres, std::move(doc));
+    f.lo = lo;
+    bindReal(f, ref);
+    return f;
+  }
+  // A double member in radians, written in degrees (key ends in _deg).
+  template <class Ref>
+  OptionField<T>& degrees(const std::string& key, Ref ref, OptionDoc doc = {}) {
+    OptionField<T>& f = add(key, OptionKind::Degrees, std::move(doc));
+    bindReal(f, ref);
+    return f;
+  }
+  // Any integer member; [min, max] is what a file, flag or form may give.
+  template <class Ref>
+  OptionField<T>& integer(const std::string& key, Ref ref, OptionDoc doc = {},
+                          long long min = std::numeric_limits<int>::min(),
+                          long long max = std::numeric_limits<int>::max()) {
+    OptionField<T>& f = add(key, OptionKind::Integer, std::move(doc));
+    f.min = min;
+    f.max = max;
+    f.get = [ref](const T& o) -> OptionValue { return static_cast<long long>(ref(o)); };
+    f.set = [ref, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      ref(o) = static_cast<std::remove_reference_t<decltype(ref(o))>>(std::get<long long>(v));
+    };
+    return f;
+  }
+  template <class Ref>
+  OptionField<T>& flag(const std::string& key, Ref ref, OptionDoc doc = {}) {
+    OptionField<T>& f = add(key, OptionKind::Flag, std::move(doc));
+    f.get = [ref](const T& o) -> OptionValue { return static_cast<bool>(ref(o)); };
+    f.set = [ref, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      ref(o) = std::get<bool>(v);
+    };
+    return f;
+  }
+  // A std::string member holding one of `choices`.
+  template <class Ref>
+  OptionField<T>& choice(const std::string& key, Ref ref, std::vector<std::string> choices, OptionDoc doc = {}) {
+    OptionField<T>& f = add(key, OptionKind::Choice, std::move(doc));
+    f.choices = std::move(choices);
+    f.get = [ref](const T& o) -> OptionValue { return std::string(ref(o)); };
+    f.set = [ref, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      ref(o) = std::get<std::string>(v);
+    };
+    return f;
+  }
+  // An enum member: `parse` is its fromString (std::optional), toString(e) its name;
+  // `choices` the names in enum order.
+  template <class Ref, class Parse>
+  OptionField<T>& enumeration(const std::string& key, Ref ref, Parse parse, std::vector<std::string> choices,
+                              OptionDoc doc = {}) {
+    OptionField<T>& f = add(key, OptionKind::Choice, std::move(doc));
+    f.choices = std::move(choices);
+    f.get = [ref](const T& o) -> OptionValue { return toString(ref(o)); };
+    f.set = [ref, parse, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      ref(o) = *parse(std::get<std::string>(v));
+    };
+    return f;
+  }
+
+ private:
+  OptionField<T>& add(const std::string& key, OptionKind kind, OptionDoc doc) {
+    OptionField<T> f;
+    f.section = section_;
+    f.key = key;
+    f.kind = kind;
+    f.help = std::move(doc.help);
+    f.source = std::move(doc.source);
+    f.flag = std::move(doc.flag);
+    f.unit = std::move(doc.unit);
+    f.label = std::move(doc.label);
+    table_.push_back(std::move(f));
+    return table_.back();
+  }
+  template <class Ref>
+  static void bindReal(OptionField<T>& f, Ref ref) {
+    f.get = [ref](const T& o) -> OptionValue { return static_cast<double>(ref(o)); };
+    f.set = [ref, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      ref(o) = std::get<double>(v);
+    };
+  }
+
+  OptionTable<T>& table_;
+  std::string section_;
+};
+
+}  // namespace hl
