@@ -25,7 +25,7 @@
 #include <QString>
 #include <QWidget>
 
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "homing/homing_vector.h"
 #include "widgets/match_category.h"
 

@@ -23,7 +23,7 @@
 #include <QString>
 #include <QWidget>
 
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "homing/homing_options.h"
 #include "playback/playback.h"
 

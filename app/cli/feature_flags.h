@@ -18,7 +18,7 @@
 #include "features/extractor.h"
 #include "features/feature_cache.h"
 #include "features/matcher.h"
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "option_flags.h"
 
 namespace CLI {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "features/correspondences.h"
-#include "features/match_quality.h"
+#include "pipeline/correspondences.h"
+#include "pipeline/match_quality.h"
 #include "geometry/angles.h"
 #include "sim/random.h"
 #include "sim/render.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "jobs/progress.h"
 
 namespace hl::cli {

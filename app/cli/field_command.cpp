@@ -4,22 +4,15 @@
 // with --plot, quiver plots (SVG + PNG). Finished pairs are journalled next to the CSV, so a
 // killed run rerun with the same arguments resumes; --shard K/N splits a run over machines
 // (`hominglab-cli merge` joins the shards' CSVs).
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <ostream>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.h"
-#include "dataset/image_io.h"
 #include "dataset/load.h"
-#include "dataset/native_format.h"
 #include "eval/field_report.h"
+#include "eval/field_run.h"
 #include "eval/grid_field.h"
-#include "eval/journal.h"
 #include "feature_flags.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
@@ -42,27 +35,6 @@ std::vector<std::string> homeList(const Dataset& ds, const std::string& text) {
       throw std::invalid_argument("--home: snapshot '" + id + "' of dataset " + ds.root.string() +
                                   " has no ground truth (the field's errors need it)");
   return ids;
-}
-
-std::string safeName(std::string s) {
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return s;
-}
-
-// `path` with its extension replaced by `ext` (".json"), or `ext` appended when it has none.
-fs::path withExtension(fs::path path, const std::string& ext) {
-  path.replace_extension(ext);
-  return path;
-}
-
-// The plot file of one home and method: --plot itself when there is one of each, else
-// STEM-HOME-METHOD.svg.
-fs::path plotPath(const fs::path& plot, bool single, const std::string& home, const std::string& method) {
-  if (single) return plot;
-  fs::path p = plot;
-  p.replace_filename(plot.stem().string() + "-" + safeName(home) + "-" + safeName(method) + plot.extension().string());
-  return p;
 }
 
 }  // namespace
@@ -114,110 +86,56 @@ int runField(const std::vector<std::string>& args, Io io) {
   features.flags.add(app, presetFields(), o.homing, /*dedicated=*/false);
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
-  std::unique_ptr<Journal> journal;
+  std::unique_ptr<FieldRun> run;
   try {
     if (!shard_text.empty()) {
       const auto [k, n] = parseShard(shard_text, "--shard");
       o.shard = k - 1;
       o.shards = n;
     }
-    if (o.shards > 1 && !plot.empty())
-      throw CLI::ValidationError("--plot", "a shard has only part of the rows; plot with `hominglab-cli merge --plot`");
-    const fs::path out_path(out), json_path = withExtension(out, ".json");
-    if (out_path.filename().empty() || out_path == json_path)
-      throw CLI::ValidationError("--out", "'" + out + "' must name a file not ending in .json (e.g. field.csv)");
-    const fs::path plot_path(plot);
-    if (!plot.empty() && plot_path.extension() != ".svg")
-      throw CLI::ValidationError("--plot", "'" + plot + "' must end in .svg (the PNG goes next to it)");
-    ReturnRatioOptions rr{rr_step, rr_radius, rr_steps};
-    if (std::string e = rr.check(); !e.empty()) throw std::invalid_argument("--rr-*: " + e);
     if (!preset.empty()) applyNamedPreset(preset, o.homing);
     features.flags.apply();
     o.methods = parseMethodList(method, "--method");
     o.features = features.options();
     o.threads = threads;
-    if (std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
+    FieldRequest r;
+    r.options = o;
+    r.return_ratio = {rr_step, rr_radius, rr_steps};
+    r.preset = preset;
+    r.out = out;
+    r.plot = plot;
+    r.restart = restart;
 
     const Dataset ds = loadDataset(dataset, load.options());
     gridFieldSnapshots(ds);  // a dataset without a grid fails here, naming it
-    const std::vector<std::string> homes = homeList(ds, home_text);
-    const std::string view = ds.views[static_cast<size_t>(viewIndex(ds, o.features.view))].name;
+    r.homes = homeList(ds, home_text);
     auto cache = openCache(features);
-
-    const fs::path journal_path = out_path.string() + ".journal";
-    if (restart) fs::remove(journal_path);
-    journal = std::make_unique<Journal>(journal_path, gridFieldFingerprint(ds, homes, o));
-    if (journal->resumed() > 0 && !quiet)
-      io.err << "field: resuming, " << journal->resumed() << " pairs already done (" << journal_path.string() << ")\n";
-
-    const JobContext ctx(io.cancel, percentProgress("field", io.err, quiet));
-    const auto misses0 = cache ? cache->stats().misses : 0;
-    const std::vector<FieldRow> rows = computeGridField(ds, homes, o, cache.get(), journal.get(), ctx);
+    run = std::make_unique<FieldRun>(ds, r);
+    if (run->resumed() > 0 && !quiet)
+      io.err << "field: resuming, " << run->resumed() << " pairs already done (" << run->journalPath().string()
+             << ")\n";
+    const FieldResult res = run->run(cache.get(), JobContext(io.cancel, percentProgress("field", io.err, quiet)));
     if (!quiet) {
       io.err << "\n";
       if (cache)
-        io.err << "field: " << cache->stats().misses - misses0 << " views' features extracted, the others from "
-               << cache->path() << "\n";
+        io.err << "field: " << res.extracted << " views' features extracted, the others from " << cache->path() << "\n";
     }
-
-    // The options as the JSON records them: the fingerprint leaves the shard out, so that all
-    // shards of one run carry the same one (merge checks it).
-    GridFieldOptions whole = o;
-    whole.shard = 0;
-    whole.shards = 1;
-    const GridLayout& g = *ds.grid;
-    const double spacing = std::min(g.spacing.x(), g.spacing.y());
-    nlohmann::json options{{"homes", homes},
-                           {"methods", o.methods},
-                           {"preset", preset},
-                           {"view", view},
-                           {"extractor", o.features.extractor.key()},
-                           {"matcher", o.features.match.key()},
-                           {"return_ratio",
-                            {{"step_m", rr.step.value_or(spacing)},
-                             {"radius_m", rr.radius.value_or(1.5 * spacing)},
-                             {"max_steps", rr.max_steps.value_or(2 * (g.nx + g.ny))}}},
-                           {"rows", rows.size()},
-                           {"fingerprint", fnv1aHex(gridFieldFingerprint(ds, homes, whole))}};
-    if (o.shards > 1) {
-      options["shard"] = std::to_string(o.shard + 1) + "/" + std::to_string(o.shards);
-      options["note"] = "summaries need all rows: join the shards with hominglab-cli merge";
-    }
-    const std::vector<FieldSummary> sums = o.shards > 1 ? std::vector<FieldSummary>{} : summarizeField(rows, ds, rr);
-    const std::string json_text = fieldJson(sums, ds, options.dump());
-
-    if (out_path.has_parent_path()) fs::create_directories(out_path.parent_path());
-    writeFileAtomic(out_path, fieldRowsCsv(rows));
-    writeFileAtomic(json_path, json_text);
-    int plots = 0;
-    if (!plot.empty()) {
-      if (plot_path.has_parent_path()) fs::create_directories(plot_path.parent_path());
-      const bool single = sums.size() == 1;
-      for (const FieldSummary& s : sums) {
-        const fs::path svg = plotPath(plot_path, single, s.home, s.method);
-        writeFileAtomic(svg, fieldQuiverSvg(rows, ds, s.home, s.method, rr));
-        writePng(withExtension(svg, ".png"), fieldQuiverImage(rows, ds, s.home, s.method, 40, rr));
-        plots += 2;
-      }
-    }
-    journal->remove();
-
     if (json) {
-      io.out << json_text;
-    } else if (o.shards > 1) {
-      io.out << "shard " << o.shard + 1 << "/" << o.shards << ": " << rows.size() << " rows written to " << out
-             << " (and " << json_path.string() << "); summaries need all rows: join the shards with\n"
+      io.out << res.json;
+    } else if (r.options.shards > 1) {
+      io.out << "shard " << r.options.shard + 1 << "/" << r.options.shards << ": " << res.rows.size()
+             << " rows written to " << out << " (and " << res.json_path.string()
+             << "); summaries need all rows: join the shards with\n"
              << "  hominglab-cli merge --dataset " << dataset << " --out DIR SHARD_CSVS...\n";
     } else {
-      io.out << fieldTable(sums) << "wrote " << out << ", " << json_path.string();
-      if (plots > 0) io.out << " and " << plots << " plot files";
+      io.out << fieldTable(res.summaries) << "wrote " << out << ", " << res.json_path.string();
+      if (res.plots > 0) io.out << " and " << res.plots << " plot files";
       io.out << "\n";
     }
     return kExitOk;
   } catch (const Cancelled&) {
-    io.err << "\ninterrupted: no results written; " << (journal ? journal->done().size() : 0)
-           << " finished pairs are journalled in " << (journal ? journal->path().string() : out + ".journal")
-           << ", rerun the same command to resume\n";
+    io.err << "\ninterrupted: no results written; finished pairs are journalled in "
+           << (run ? run->journalPath().string() : out + ".journal") << ", rerun the same command to resume\n";
     return kExitInterrupted;
   } catch (...) {
     return reportException(app.get_name(), io);

@@ -11,7 +11,6 @@
 #include "commands.h"
 #include "dataset/load.h"
 #include "feature_flags.h"
-#include "features/pair_matching.h"
 #include "geometry/angles.h"
 #include "homing/comparison.h"
 #include "homing/preset.h"
@@ -19,17 +18,17 @@
 #include "homing/registry.h"
 #include "hominglab/version.h"
 #include "parse.h"
+#include "pipeline/compare_pair.h"
+#include "pipeline/pair_matching.h"
 #include "snapshot_lookup.h"
+#include "util/number_format.h"
 
 namespace hl::cli {
 
 namespace {
 
 std::string fixed(std::optional<double> v, int precision, double scale = 1.0) {
-  if (!v) return "-";
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(precision) << *v * scale;
-  return o.str();
+  return v ? formatFixed(*v * scale, precision) : "-";
 }
 
 void printTable(const std::vector<MethodResult>& rows, bool truth, std::ostream& o) {
@@ -123,9 +122,10 @@ int allPairs(const Dataset& ds, const std::vector<std::string>& names, const Hom
     for (const Snapshot* c : snaps) {
       if (h == c) continue;
       if (io.cancel && io.cancel->load()) throw Cancelled();
-      const PairMatches pair = matchSnapshots(ds, *h, *c, features.options(), cache.get());
-      const HomingTruth truth = homingTruth(*c->ground_truth, *h->ground_truth);
-      for (const auto& r : runMethods(homingInput(pair, *h, *c, ds), names, options, truth)) {
+      const PairComparison compared = comparePair(ds, *h, *c, features.options(), cache.get(), names, options);
+      const PairMatches& pair = compared.pair;
+      const HomingTruth& truth = *compared.truth;  // every snapshot here has ground truth
+      for (const auto& r : compared.results) {
         ErrorSummary& s = sums[r.method];
         if (!r.errors) ++s.failed;
         if (r.errors && r.errors->direction) s.direction.push_back(*r.errors->direction);
@@ -218,10 +218,10 @@ int runHome(const std::vector<std::string>& args, Io io) {
     const Snapshot& home = findSnapshot(ds, home_id, "--home");
     const Snapshot& current = findSnapshot(ds, current_id, "--current");
     auto cache = openCache(features);
-    const PairMatches pair = matchSnapshots(ds, home, current, features.options(), cache.get());
-    std::optional<HomingTruth> truth;
-    if (home.ground_truth && current.ground_truth) truth = homingTruth(*current.ground_truth, *home.ground_truth);
-    const auto rows = runMethods(homingInput(pair, home, current, ds), names, options, truth);
+    const PairComparison compared = comparePair(ds, home, current, features.options(), cache.get(), names, options);
+    const PairMatches& pair = compared.pair;
+    const std::vector<MethodResult>& rows = compared.results;
+    const std::optional<HomingTruth>& truth = compared.truth;
     int with_depth = 0;
     for (const auto& m : pair.result.matches) with_depth += m.kept() && m.hasDepth();
     if (json) {

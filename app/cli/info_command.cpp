@@ -6,10 +6,11 @@
 #include <sstream>
 
 #include "commands.h"
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"
 #include "parse.h"
+#include "util/errors.h"
+#include "util/number_format.h"
 
 namespace hl::cli {
 
@@ -59,12 +60,6 @@ void printSummary(const Dataset& ds, std::ostream& o) {
     << ", sonar " << sonar << "/" << n << "\n";
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(digits) << v;
-  return o.str();
-}
-
 // One row per snapshot: what the dataset holds, in the units of the files.
 void printTable(const Dataset& ds, std::ostream& o) {
   o << "\n"
@@ -78,11 +73,12 @@ void printTable(const Dataset& ds, std::ostream& o) {
     double sonar_min = 0;
     if (s.sonar) sonar_min = *std::min_element(s.sonar->begin(), s.sonar->end());
     o << std::left << std::setw(14) << s.id << std::setw(10) << (s.set.empty() ? none : s.set) << std::right
-      << std::setw(8) << (g ? fixed(g->x, 2) : none) << std::setw(8) << (g ? fixed(g->y, 2) : none) << std::setw(10)
-      << (g ? fixed(rad2deg(g->heading), 1) : none) << std::setw(11) << (s.imu ? fixed(rad2deg(s.imu->roll), 1) : none)
-      << std::setw(12) << (s.imu ? fixed(rad2deg(s.imu->pitch), 1) : none) << std::setw(14)
-      << (s.compass ? fixed(rad2deg(*s.compass), 1) : none) << std::setw(15) << (s.sonar ? fixed(sonar_min, 2) : none)
-      << "\n";
+      << std::setw(8) << (g ? formatFixed(g->x, 2) : none) << std::setw(8) << (g ? formatFixed(g->y, 2) : none)
+      << std::setw(10) << (g ? formatFixed(rad2deg(g->heading), 1) : none) << std::setw(11)
+      << (s.imu ? formatFixed(rad2deg(s.imu->roll), 1) : none) << std::setw(12)
+      << (s.imu ? formatFixed(rad2deg(s.imu->pitch), 1) : none) << std::setw(14)
+      << (s.compass ? formatFixed(rad2deg(*s.compass), 1) : none) << std::setw(15)
+      << (s.sonar ? formatFixed(sonar_min, 2) : none) << "\n";
   }
 }
 

@@ -1,36 +1,26 @@
 // hominglab-cli playback (--world NAME | DATASET) --home POSE|ID --start POSE|ID --method NAME --out DIR:
 // one closed-loop homing run (core/playback), written as trajectory.csv, run.json and track.svg.
-#include <iomanip>
 #include <memory>
 #include <ostream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "dataset/load.h"
 #include "eval/playback_output.h"
+#include "eval/playback_request.h"
 #include "feature_flags.h"
 #include "geometry/angles.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
-#include "homing/registry.h"
 #include "hominglab/version.h"
 #include "parse.h"
-#include "playback/environment.h"
 #include "playback/playback.h"
 #include "playback/playback_option_table.h"
-#include "sim/views.h"
 #include "snapshot_lookup.h"
-#include "util/csv.h"
+#include "util/number_format.h"
 
 namespace hl::cli {
 
 namespace {
-
-// The home's sensor noise comes from its own stream, so that it is not the same draw as
-// the first view's (runPlayback seeds its Rng with the seed itself).
-constexpr uint64_t kHomeNoiseStream = 0x686f6d65;  // "home"
 
 // "x,y[,heading_deg[,roll_deg[,pitch_deg]]]" in metres and degrees.
 Pose parsePose(const std::string& text, const std::string& option) {
@@ -64,40 +54,6 @@ Pose datasetPose(const Dataset& ds, const std::string& text, const std::string& 
   if (looksLikePose(text)) return parsePose(text, option);
   findSnapshot(ds, text, option);  // throws, listing some ids
   return {};
-}
-
-// Small defaults: a step renders a view, extracts and matches it (about 0.2 s for the strip).
-std::string defaultViewSize(const std::string& kind) {
-  return kind == "pano" ? "360x75" : kind == "rgbd" ? "320x240" : "160x120";
-}
-
-ViewSpec worldView(const std::string& kind, const std::string& size) {
-  const auto [w, h] = parseSize(size, "--view-size");
-  if (kind == "strip") return simStripSpec(w, h);
-  if (kind == "pano") return simPanoramaSpec(w, h);
-  if (kind == "rgbd") return simRgbdSpec(w, h);
-  throw CLI::ValidationError("--view", "unknown view '" + kind + "' for a world (strip, pano, rgbd)");
-}
-
-nlohmann::ordered_json poseJson(const Pose& p) {
-  return {{"x_m", p.x},
-          {"y_m", p.y},
-          {"heading_deg", rad2deg(p.heading)},
-          {"roll_deg", rad2deg(p.tilt.roll)},
-          {"pitch_deg", rad2deg(p.tilt.pitch)}};
-}
-
-std::string fixed(double v, int decimals) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
-
-void checkFree(const WorldEnvironment& env, const Pose& p, const std::string& option) {
-  if (env.blocked({p.x, p.y}))
-    throw CLI::ValidationError(option, "(" + fixed(p.x, 3) + ", " + fixed(p.y, 3) + ") is inside an obstacle of " +
-                                           env.describe() + " (robot radius " + fixed(env.options().robot_radius, 2) +
-                                           " m)");
 }
 
 }  // namespace
@@ -156,107 +112,67 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
     if (!preset.empty()) applyNamedPreset(preset, po.homing);
-    features.flags.apply();
+    features.flags.apply();  // over the preset
     po.features = features.options();
+    PlaybackRequest r;
+    r.options = po;
+    r.preset = preset;
+    r.home_text = home_text;
+    r.start_text = start_text;
     if (std::string e = po.check(); !e.empty()) throw std::invalid_argument(e);
-    const JobContext ctx(io.cancel, nullptr);
     const std::string ds_path = dataset_opt.empty() ? dataset : dataset_opt;
     if (world_name.empty() && ds_path.empty()) throw CLI::ValidationError("--world or DATASET (--dataset) is required");
-
-    std::unique_ptr<Environment> env;
-    std::unique_ptr<Dataset> ds;
-    Observation home;
-    Pose home_pose, start;
-    nlohmann::ordered_json where;
+    std::shared_ptr<const Dataset> ds;
     if (!world_name.empty()) {
       if (!load.format.empty() && load.format != "auto")
         throw CLI::ValidationError("--format", "applies to datasets only");
-      const std::string kind = features.view.empty() ? "strip" : features.view;
-      wo.noise.imu_sigma = deg2rad(imu_noise_deg);
-      wo.noise.compass_sigma = deg2rad(compass_noise_deg);
-      wo.noise.sonar_sigma = sonar_noise;
-      wo.render.supersample = supersample;
-      wo.render.threads = threads;
-      if (std::string e = wo.check(); !e.empty()) throw std::invalid_argument(e);
-      const std::string size = view_size.empty() ? defaultViewSize(kind) : view_size;
-      const ViewSpec spec = worldView(kind, size);
-      auto w = std::make_unique<WorldEnvironment>(makeWorld(world_name, world_seed), spec, wo);
-      home_pose = parsePose(home_text, "--home");
-      start = parsePose(start_text, "--start");
-      checkFree(*w, home_pose, "--home");
-      checkFree(*w, start, "--start");
-      Rng home_rng(hashCombine(po.seed, kHomeNoiseStream));
-      home = w->observe(home_pose, home_rng);
-      where = {{"world", world_name},
-               {"world_seed", world_seed},
-               {"view", kind},
-               {"view_size", size},
-               {"supersample", supersample},
-               {"robot_radius_m", wo.robot_radius},
-               {"imu_noise_deg", imu_noise_deg},
-               {"compass_noise_deg", compass_noise_deg},
-               {"sonar_noise_m", sonar_noise}};
-      env = std::move(w);
+      r.world = world_name;
+      r.world_seed = world_seed;
+      r.view = features.view.empty() ? "strip" : features.view;
+      r.view_size = view_size;
+      r.world_options = wo;
+      r.world_options.noise.imu_sigma = deg2rad(imu_noise_deg);
+      r.world_options.noise.compass_sigma = deg2rad(compass_noise_deg);
+      r.world_options.noise.sonar_sigma = sonar_noise;
+      r.world_options.render.supersample = supersample;
+      r.world_options.render.threads = threads;
+      r.home = parsePose(home_text, "--home");
+      r.start = parsePose(start_text, "--start");
     } else {
       if (!view_size.empty()) throw CLI::ValidationError("--view-size", "applies to --world only");
-      ds = std::make_unique<Dataset>(loadDataset(ds_path, load.options()));
-      const int view = viewIndex(*ds, features.view);
-      auto g = std::make_unique<GridEnvironment>(*ds, view);
-      const Snapshot& h = findSnapshot(*ds, home_text, "--home");
-      if (!h.ground_truth) throw std::invalid_argument("--home: snapshot '" + home_text + "' has no ground-truth pose");
-      home_pose = *h.ground_truth;
-      start = datasetPose(*ds, start_text, "--start");
-      if (!g->extent().contains(Eigen::Vector2d(start.x, start.y)))
-        throw CLI::ValidationError("--start", "(" + fixed(start.x, 3) + ", " + fixed(start.y, 3) +
-                                                  ") is outside the grid of " + g->describe());
-      home = g->observeSnapshot(h);
-      where = {{"dataset", ds->root.string()}, {"view", ds->views[static_cast<size_t>(view)].name}};
-      env = std::move(g);
+      ds = std::make_shared<const Dataset>(loadDataset(ds_path, load.options()));
+      r.home_id = findSnapshot(*ds, home_text, "--home").id;
+      r.start = datasetPose(*ds, start_text, "--start");
+    }
+    PlaybackSetup setup;
+    try {
+      setup = setUpPlayback(r, ds);
+    } catch (const PlaybackRequestError& e) {
+      throw CLI::ValidationError("--" + std::string(e.field == "view_size" ? "view-size" : e.field), e.what_only);
     }
 
     auto cache = openCache(features);
-    const PlaybackRun run = runPlayback(*env, home, home_pose, start, po, cache.get(), ctx);
+    const JobContext ctx(io.cancel, nullptr);
+    const PlaybackRun run =
+        runPlayback(*setup.environment, setup.home, setup.home_pose, r.start, r.options, cache.get(), ctx);
     ctx.throwIfCancelled();
-
-    nlohmann::ordered_json opts{
-        {"program", std::string("hominglab-cli ") + kVersion},
-        {"method", po.method},
-        {"preset", preset},
-        {"home", home_text},
-        {"start", start_text},
-        {"home_pose", poseJson(home_pose)},
-        {"start_pose", poseJson(start)},
-        {"seed", po.seed},
-        {"max_steps", po.max_steps},
-        {"max_failures", po.max_failures},
-        {"step_length_m", po.step_length},
-        {"min_step_m", po.min_step},
-        {"max_step_m", po.max_step},
-        {"sonar_step_m", po.sonar_step},
-        {"relative_stop", po.relative_stop},
-        {"reach_radius", po.reach_radius},
-        {"track", po.track},
-        {"stop_on_collision", po.stop_on_collision},
-        {"turn_noise", po.motion.turn_sigma},
-        {"turn_bias_deg", *parseNumber(optionText(playbackOptionTable(), po, "motion.turn_bias_deg"))},
-        {"drive_noise", po.motion.drive_sigma},
-        {"extractor", features.extractor.key()},
-        {"matcher", features.match.key()}};
-    for (auto& [k, v] : where.items()) opts[k] = v;
-    writePlaybackRun(out, run, *env, opts.dump());
+    const std::string options = playbackRequestJson(r, setup, std::string("hominglab-cli ") + kVersion);
+    writePlaybackRun(out, run, *setup.environment, options);
 
     if (json) {
-      io.out << playbackJson(run, opts.dump());
+      io.out << playbackJson(run, options);
       return kExitOk;
     }
     double total = 0;
     for (const auto& s : run.steps) total += s.seconds;
-    const double start_error = std::hypot(start.x - home_pose.x, start.y - home_pose.y);
-    io.out << "playback " << po.method << " in " << run.environment << ": " << outcomeText(run) << " after "
+    const Pose& home = setup.home_pose;
+    const double start_error = std::hypot(r.start.x - home.x, r.start.y - home.y);
+    io.out << "playback " << r.options.method << " in " << run.environment << ": " << outcomeText(run) << " after "
            << run.steps.size() << " steps\n"
-           << "  final error " << fixed(run.final_error, 3) << " m (start " << fixed(start_error, 3) << " m), path "
-           << fixed(run.path_length, 3) << " m, collisions " << run.collisions << "\n"
-           << "  time " << fixed(total, 2) << " s (initial matching " << fixed(run.initial_seconds * 1e3, 0) << " ms)\n"
+           << "  final error " << formatFixed(run.final_error, 3) << " m (start " << formatFixed(start_error, 3)
+           << " m), path " << formatFixed(run.path_length, 3) << " m, collisions " << run.collisions << "\n"
+           << "  time " << formatFixed(total, 2) << " s (initial matching " << formatFixed(run.initial_seconds * 1e3, 0)
+           << " ms)\n"
            << "  wrote " << (std::filesystem::path(out) / "trajectory.csv").string() << ", run.json, track.svg\n";
     return kExitOk;
   } catch (...) {

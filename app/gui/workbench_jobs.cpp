@@ -1,17 +1,13 @@
 #include "workbench_jobs.h"
 
-#include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 #include "dataset/load.h"
-#include "geometry/angles.h"
+#include "eval/field_run.h"
 #include "homing/registry.h"
 #include "hominglab/version.h"
+#include "pipeline/compare_pair.h"
 #include "sim/random.h"
-#include "sim/views.h"
-#include "sim/world.h"
 
 namespace hl::gui {
 
@@ -23,87 +19,24 @@ const Snapshot& snapshotAt(const Dataset& ds, int index, const char* role) {
   return ds.snapshots[static_cast<size_t>(index)];
 }
 
-// As `hominglab-cli playback`: no antialiasing, each step renders quickly.
-constexpr int kPlaybackSupersample = 1;
-
-std::string defaultSize(const std::string& kind) {
-  // The CLI's playback defaults: small views keep a step near 0.2 s.
-  return kind == "pano" ? "360x75" : kind == "rgbd" ? "320x240" : "160x120";
-}
-
-nlohmann::ordered_json poseJson(const Pose& p) {
-  return {{"x_m", p.x},
-          {"y_m", p.y},
-          {"heading_deg", rad2deg(p.heading)},
-          {"roll_deg", rad2deg(p.tilt.roll)},
-          {"pitch_deg", rad2deg(p.tilt.pitch)}};
-}
-
-// The run's options as `hominglab-cli playback` records them (the keys loadSavedRun reads).
-std::string optionsJson(const PlaybackRequest& r, const Dataset* ds) {
-  const PlaybackOptions& o = r.options;
-  nlohmann::ordered_json j{{"program", std::string("hominglab ") + kVersion},
-                           {"method", o.method},
-                           {"home_pose", poseJson(r.home)},
-                           {"start_pose", poseJson(r.start)},
-                           {"seed", o.seed},
-                           {"max_steps", o.max_steps},
-                           {"max_failures", o.max_failures},
-                           {"step_length_m", o.step_length},
-                           {"min_step_m", o.min_step},
-                           {"max_step_m", o.max_step},
-                           {"sonar_step_m", o.sonar_step},
-                           {"relative_stop", o.relative_stop},
-                           {"track", o.track},
-                           {"stop_on_collision", o.stop_on_collision},
-                           {"extractor", o.features.extractor.key()},
-                           {"matcher", o.features.match.key()}};
-  if (!r.world.empty()) {
-    j["world"] = r.world;
-    j["world_seed"] = r.world_seed;
-    j["view"] = r.view;
-    j["view_size"] = defaultSize(r.view);
-    j["supersample"] = kPlaybackSupersample;
-  } else {
-    j["home"] = r.home_id;
-    j["dataset"] = ds ? ds->root.string() : std::string();
-    j["view"] = o.features.view;
-  }
-  return j.dump();
-}
-
 }  // namespace
-
-ViewSpec worldViewSpec(const std::string& kind, const std::string& size) {
-  const std::string text = size.empty() ? defaultSize(kind) : size;
-  int w = 0, h = 0;
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 || !in.eof())
-    throw std::invalid_argument("view size '" + text + "': expected WxH, e.g. 160x120");
-  if (kind == "strip") return simStripSpec(w, h);
-  if (kind == "pano") return simPanoramaSpec(w, h);
-  if (kind == "rgbd") return simRgbdSpec(w, h);
-  throw std::invalid_argument("playback view: unknown kind '" + kind + "' (strip, pano, rgbd)");
-}
 
 PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int current, const FeatureOptions& options,
                      FeatureCache* cache, const JobContext& ctx) {
   if (!ds) throw std::invalid_argument("no dataset open");
   const Snapshot& h = snapshotAt(*ds, home, "home");
   const Snapshot& c = snapshotAt(*ds, current, "current");
-  if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
   ctx.throwIfCancelled();
   PairJob job;
   job.home = home;
   job.current = current;
   job.home_snapshot = h;
   job.current_snapshot = c;
-  auto pair = std::make_shared<PairMatches>(matchSnapshots(*ds, h, c, options, cache));
+  PairComparison matched = matchPair(*ds, h, c, options, cache);
   ctx.throwIfCancelled();
-  job.input = std::make_shared<HomingInput>(homingInput(*pair, h, c, *ds));
-  job.pair = std::move(pair);
-  if (h.ground_truth && c.ground_truth) job.truth = homingTruth(*c.ground_truth, *h.ground_truth);
+  job.input = std::make_shared<HomingInput>(std::move(matched.input));
+  job.pair = std::make_shared<PairMatches>(std::move(matched.pair));
+  job.truth = matched.truth;
   if (c.ground_truth) {
     job.current_heading = c.ground_truth->heading;
   } else if (c.compass) {
@@ -134,50 +67,34 @@ std::vector<FieldRow> fieldJob(const std::shared_ptr<const Dataset>& ds, const s
   o.methods = {method};
   o.homing = options.homing;
   o.features = options.features;
-  return computeGridField(*ds, {home}, o, cache, nullptr, ctx);
+  FieldRequest r;
+  r.homes = {home};
+  r.options = o;
+  // Journalled next to the feature cache: a field cut short (the window closed, the app
+  // killed, a newer request) resumes where it stopped when it is asked for again.
+  if (cache)
+    r.journal = std::filesystem::path(cache->path()).parent_path() / "fields" /
+                (fnv1aHex(gridFieldFingerprint(*ds, r.homes, o)) + ".journal");
+  FieldRun run(*ds, r);
+  return run.run(cache, ctx).rows;
 }
 
 PlaybackJob playbackJob(const PlaybackRequest& request, const std::shared_ptr<const Dataset>& ds, FeatureCache* cache,
                         const JobContext& ctx) {
-  if (std::string e = request.options.check(); !e.empty()) throw std::invalid_argument(e);
-  PlaybackOptions options = request.options;
-  options.keep_tracks = true;  // tracked steps show their KLT tracks
-  PlaybackJob job;
-  Observation home;
-  Pose home_pose;
-  if (!request.world.empty()) {
-    WorldEnvironmentOptions wo;
-    wo.render.supersample = kPlaybackSupersample;
-    auto env = std::make_shared<WorldEnvironment>(makeWorld(request.world, request.world_seed),
-                                                  worldViewSpec(request.view), wo);
-    job.environment = env;
-    for (const auto& [pose, what] : {std::pair{request.home, "home"}, std::pair{request.start, "start"}})
-      if (env->blocked({pose.x, pose.y}))
-        throw std::invalid_argument(std::string(what) + " pose is inside an obstacle of " + env->describe());
-    home_pose = request.home;
-    Rng rng(hashCombine(request.options.seed, kHomeNoiseStream));
-    home = env->observe(home_pose, rng);
-  } else {
-    if (!ds) throw std::invalid_argument("playback on a dataset: no dataset open");
-    const Snapshot* h = ds->find(request.home_id);
-    if (!h) throw std::invalid_argument("playback: no snapshot '" + request.home_id + "' in " + ds->root.string());
-    if (!h->ground_truth) throw std::invalid_argument("playback: home '" + request.home_id + "' has no ground truth");
-    const int view = viewIndex(*ds, request.options.features.view);
-    auto env = std::make_shared<GridEnvironment>(*ds, view);
-    if (!env->extent().contains(Eigen::Vector2d(request.start.x, request.start.y)))
-      throw std::invalid_argument("playback: the start lies outside the grid of " + env->describe());
-    home_pose = *h->ground_truth;
-    home = env->observeSnapshot(*h);
-    job.environment = env;
-    job.dataset = ds;  // GridEnvironment keeps a reference: the dataset must outlive it
-  }
+  PlaybackRequest r = request;
+  r.options.keep_tracks = true;  // tracked steps show their KLT tracks
+  if (r.world.empty() && !ds) throw std::invalid_argument("playback on a dataset: no dataset open");
+  PlaybackSetup s = setUpPlayback(r, r.world.empty() ? ds : nullptr);
   ctx.throwIfCancelled();
+  PlaybackJob job;
   job.run =
-      std::make_shared<PlaybackRun>(runPlayback(*job.environment, home, home_pose, request.start, options, cache, ctx));
-  job.home = std::make_shared<Observation>(std::move(home));
+      std::make_shared<PlaybackRun>(runPlayback(*s.environment, s.home, s.home_pose, r.start, r.options, cache, ctx));
+  job.options_json = playbackRequestJson(r, s, std::string("hominglab ") + kVersion);
+  job.dataset = s.dataset;
+  job.environment = s.environment;
+  job.home = std::make_shared<Observation>(std::move(s.home));
   job.map = job.environment->map();
   job.sonar = job.environment->sonarConfig();
-  job.options_json = optionsJson(request, ds.get());
   return job;
 }
 

@@ -13,12 +13,13 @@
 
 #include "dataset/dataset.h"
 #include "eval/grid_field.h"
+#include "eval/playback_request.h"
 #include "features/feature_cache.h"
-#include "features/pair_matching.h"
 #include "geometry/pose.h"
 #include "homing/comparison.h"
 #include "homing/homing_input.h"
 #include "jobs/progress.h"
+#include "pipeline/pair_matching.h"
 #include "playback/environment.h"
 #include "playback/playback.h"
 
@@ -45,26 +46,13 @@ std::vector<MethodResult> methodsJob(const HomingInput& input, const std::vector
                                      const HomingOptions& options, const std::optional<HomingTruth>& truth,
                                      const JobContext& ctx = {});
 
-// One home's vector field for one method over the grid (core computeGridField).
+// One home's vector field for one method over the grid (a core FieldRun without outputs),
+// journalled in the cache's folder (fields/) so a field cut short resumes when asked again.
 std::vector<FieldRow> fieldJob(const std::shared_ptr<const Dataset>& ds, const std::string& home,
                                const std::string& method, const PlaybackOptions& options, FeatureCache* cache,
                                const JobContext& ctx);
 
 // Where a GUI playback runs and from where to where.
-// A world's view spec by kind ("strip", "pano", "rgbd") and size "WxH" ("" = the CLI's small default).
-ViewSpec worldViewSpec(const std::string& kind, const std::string& size = {});
-// Seeds the home's sensor noise apart from the run's stream, as `hominglab-cli playback` does.
-inline constexpr unsigned long long kHomeNoiseStream = 0x686f6d65;  // "home"
-
-struct PlaybackRequest {
-  std::string world;  // a synthetic world (worldNames()); "" = the open dataset
-  unsigned long long world_seed = 1;
-  std::string view = "strip";  // world: strip, pano or rgbd
-  Pose home, start;            // world: poses; dataset: start only (home is home_id's ground truth)
-  std::string home_id;         // dataset: the home snapshot
-  PlaybackOptions options;
-};
-
 struct PlaybackJob {
   std::shared_ptr<const PlaybackRun> run;
   // Declared before the environment so it outlives it: a GridEnvironment holds a reference.

@@ -16,17 +16,19 @@ hominglab_add_library(hl_eval
     experiments.cpp
     field_image.cpp
     field_report.cpp
+    field_run.cpp
     grid_field.cpp
     implied_target.cpp
     journal.cpp
-    number_format.cpp
+
     omni_structure_experiment.cpp
     playback_output.cpp
+    playback_request.cpp
     playback_read.cpp
     plots.cpp
     rhsv_experiments.cpp
     statistics.cpp
     svg.cpp
     vector_field.cpp
-  DEPS hl_playback hl_features hl_homing hl_dataset hl_geometry hl_jobs Eigen3::Eigen
+  DEPS hl_playback hl_pipeline hl_features hl_homing hl_dataset hl_geometry hl_jobs Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc)

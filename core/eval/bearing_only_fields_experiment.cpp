@@ -4,7 +4,7 @@
 
 #include "eval/bearing_only_fields_report.h"
 #include "eval/bearing_only_fields_units.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 
 namespace hl {
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/csv.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "eval/plots.h"
 #include "geometry/angles.h"
 #include "hominglab/version.h"

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/experiments.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "eval/playback_output.h"
 #include "eval/plots.h"
 #include "eval/svg.h"

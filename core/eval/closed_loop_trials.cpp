@@ -9,7 +9,7 @@
 #include "util/csv.h"
 #include "util/errors.h"
 #include "eval/experiments.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "features/extractor.h"
 #include "homing/preset.h"
 #include "sim/random.h"

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "eval/field_report.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "geometry/angles.h"
 
 namespace hl {

@@ -12,7 +12,7 @@
 
 #include "util/csv.h"
 #include "util/errors.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "eval/statistics.h"
 #include "eval/svg.h"
 #include "geometry/angles.h"

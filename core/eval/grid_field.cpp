@@ -16,6 +16,7 @@
 #include "homing/preset_fields.h"
 #include "homing/registry.h"
 #include "jobs/parallel.h"
+#include "pipeline/compare_pair.h"
 #include "util/errors.h"
 
 namespace hl {
@@ -60,10 +61,11 @@ const std::string& csvHeader() {
 // One pair: extract and match once, run every method, one row per method.
 std::vector<FieldRow> computePair(const Dataset& ds, const Pair& p, long long index, const GridFieldOptions& o,
                                   FeatureCache* cache) {
-  const PairMatches m = matchSnapshots(ds, *p.home, *p.current, o.features, cache);
+  const PairComparison compared = comparePair(ds, *p.home, *p.current, o.features, cache, o.methods, o.homing);
+  const PairMatches& m = compared.pair;
+  const std::vector<MethodResult>& results = compared.results;
   const Pose& cur = *p.current->ground_truth;
-  const HomingTruth truth = homingTruth(cur, *p.home->ground_truth);
-  const auto results = runMethods(homingInput(m, *p.home, *p.current, ds), o.methods, o.homing, truth);
+  const HomingTruth truth = *compared.truth;
   std::vector<FieldRow> rows;
   for (const MethodResult& r : results) {
     FieldRow row;

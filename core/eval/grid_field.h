@@ -29,7 +29,7 @@
 #include "dataset/dataset.h"
 #include "eval/journal.h"
 #include "features/feature_cache.h"
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "homing/homing_options.h"
 #include "homing/homing_vector.h"
 #include "jobs/progress.h"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/closed_loop_report.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "sim/views.h"
 
 namespace hl {

@@ -9,7 +9,7 @@
 
 #include "util/csv.h"
 #include "eval/experiment_output.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "eval/plots.h"
 #include "eval/svg.h"
 #include "geometry/angles.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "eval/number_format.h"
+#include "util/number_format.h"
 
 namespace hl {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "eval/number_format.h"
+#include "util/number_format.h"
 
 namespace hl {
 

@@ -1,4 +1,5 @@
-# Correspondences between views: extraction, matching, KLT tracking, the feature cache.
+# Features of views: extraction, matching, KLT tracking, the feature cache. Below homing:
+# turning matches into homing input is core/pipeline's.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d flann video calib3d)
 find_package(SQLite3 REQUIRED)
 hominglab_add_library(hl_features
@@ -10,7 +11,6 @@ hominglab_add_library(hl_features
     extract_opencv.cpp
     feature_set.cpp
     # matching
-    correspondences.cpp
     epipolar_ransac.cpp
     matcher.cpp
     # cache
@@ -19,9 +19,5 @@ hominglab_add_library(hl_features
     feature_option_tables.cpp
     # tracking
     klt_tracker.cpp
-    # pipeline and quality
-    match_drawing.cpp
-    match_quality.cpp
-    pair_matching.cpp
-  DEPS hl_homing hl_dataset hl_jobs opencv_core opencv_imgproc opencv_features2d
+  DEPS hl_dataset hl_jobs opencv_core opencv_imgproc opencv_features2d
   PRIVATE_DEPS opencv_flann opencv_video opencv_calib3d SQLite::SQLite3)

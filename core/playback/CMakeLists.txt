@@ -11,4 +11,4 @@ hominglab_add_library(hl_playback
     playback.cpp
     playback_option_table.cpp
     robot.cpp
-  DEPS hl_features hl_homing hl_sim hl_dataset hl_geometry hl_jobs hl_nav)
+  DEPS hl_pipeline hl_features hl_homing hl_sim hl_dataset hl_geometry hl_jobs hl_nav)

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "features/correspondences.h"
+#include "pipeline/correspondences.h"
 #include "features/matcher.h"
 
 namespace hl {

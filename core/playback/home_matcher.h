@@ -10,7 +10,7 @@
 #include "dataset/view.h"
 #include "features/feature_cache.h"
 #include "features/feature_set.h"
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "homing/correspondence.h"
 
 namespace hl {

@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/correspondences.h"
+#include "pipeline/correspondences.h"
 #include "geometry/angles.h"
 
 namespace hl {

@@ -89,7 +89,7 @@
 #include <vector>
 
 #include "features/feature_cache.h"
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "geometry/pose.h"
 #include "homing/homing_options.h"
 #include "homing/homing_vector.h"

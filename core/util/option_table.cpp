@@ -10,11 +10,11 @@
 
 namespace hl {
 
-namespace {
+namespace {}  // namespace
 
-// Shortest decimal degrees d with deg2rad(d) == radians (formatDegrees' rounded text when it
-// reads back exactly, else a neighbouring double of rad2deg(radians)).
-std::string degreesText(double radians) {
+// formatDegrees' rounded text when it reads back exactly, else a neighbouring double of
+// rad2deg(radians).
+std::string formatDegreesExact(double radians) {
   const std::string rounded = formatDegrees(radians);
   if (const auto d = parseNumber(rounded); d && deg2rad(*d) == radians) return rounded;
   const double centre = rad2deg(radians);
@@ -27,6 +27,8 @@ std::string degreesText(double radians) {
   }
   return formatNumber(centre + 0.0);  // not reachable from any decimal degrees: nearest
 }
+
+namespace {
 
 bool isReal(OptionKind k) { return k == OptionKind::Number || k == OptionKind::Degrees || k == OptionKind::Metres; }
 
@@ -118,7 +120,7 @@ OptionValue parseOptionValue(const OptionSpec& f, const std::string& text, const
 
 std::string formatOptionValue(const OptionSpec& f, const OptionValue& v) {
   if (const double* d = std::get_if<double>(&v))
-    return f.kind == OptionKind::Degrees ? degreesText(*d) : formatNumber(*d);
+    return f.kind == OptionKind::Degrees ? formatDegreesExact(*d) : formatNumber(*d);
   if (const long long* i = std::get_if<long long>(&v)) return std::to_string(*i);
   if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   return std::get<std::string>(v);

@@ -73,6 +73,10 @@ std::string formatOptionValue(const OptionSpec& f, const OptionValue& v);
 // range and (Choice) one of its choices.
 void checkOptionValue(const OptionSpec& f, const OptionValue& v);
 
+// The shortest decimal degrees that read back (deg2rad) to exactly these radians: what a file
+// writes for a Degrees field.
+std::string formatDegreesExact(double radians);
+
 // "a, b, c": the names of a table's fields, for "unknown option" messages.
 std::string joinNames(const std::vector<std::string>& names);
 

@@ -1,6 +1,7 @@
 # Evaluation tests (owned by core/eval's author).
 hominglab_add_test(eval_test
   SOURCES statistics_test.cpp vector_field_test.cpp bearing_only_simulation_test.cpp output_test.cpp playback_read_test.cpp
+    playback_request_test.cpp
   DEPS hl_eval hl_homing nlohmann_json::nlohmann_json
   LABELS eval)
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "eval/experiments.h"
-#include "eval/number_format.h"
+#include "util/number_format.h"
 #include "eval/plots.h"
 #include "eval/svg.h"
 #include "testing.h"

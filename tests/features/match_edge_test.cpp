@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "features/correspondences.h"
+#include "pipeline/correspondences.h"
 #include "features/matcher.h"
 #include "match_fixtures.h"
 #include "sim/views.h"

@@ -7,8 +7,8 @@
 #include <map>
 
 #include "dataset/load.h"
-#include "features/match_quality.h"
-#include "features/pair_matching.h"
+#include "pipeline/match_quality.h"
+#include "pipeline/pair_matching.h"
 #include "geometry/angles.h"
 #include "homing/comparison.h"
 #include "sim/views.h"

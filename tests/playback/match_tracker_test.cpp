@@ -2,7 +2,7 @@
 // survive it and their bearings follow the turn; without the turn they are mostly lost.
 #include <gtest/gtest.h>
 
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "geometry/angles.h"
 #include "playback/match_tracker.h"
 #include "sim/render.h"

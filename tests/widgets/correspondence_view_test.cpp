@@ -14,7 +14,7 @@
 #include <QWheelEvent>
 
 #include "dataset/load.h"
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "homing/comparison.h"
 #include "testing.h"
 

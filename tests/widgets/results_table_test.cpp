@@ -12,7 +12,7 @@
 #include <QTest>
 
 #include "dataset/load.h"
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "geometry/angles.h"
 #include "homing/registry.h"
 #include "testing.h"

@@ -16,7 +16,7 @@
 
 #include "dataset/load.h"
 #include "dataset/view_cloud.h"
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 #include "testing.h"
 #include "widgets/vtk_scene.h"
 

@@ -14,10 +14,11 @@
 
 #include "dataset/load.h"
 #include "eval/grid_field.h"
-#include "features/pair_matching.h"
+#include "features/feature_cache.h"
 #include "help_dialog.h"
 #include "homing/registry.h"
 #include "main_window.h"
+#include "pipeline/pair_matching.h"
 #include "playback_dialog.h"
 #include "testing.h"
 #include "widgets/correspondence_view.h"
@@ -27,6 +28,7 @@
 #include "widgets/playback_controls.h"
 #include "widgets/results_table.h"
 #include "workbench.h"
+#include "workbench_jobs.h"
 
 namespace hl::gui {
 namespace {
@@ -365,6 +367,43 @@ TEST(HelpTest, EveryMethodHasItsPaper) {
     EXPECT_TRUE(html.contains(QString::fromStdString(m.citation).toHtmlEscaped())) << m.name;
   }
   EXPECT_TRUE(html.contains("bob")) << "formats come from the importer table";
+}
+
+}  // namespace
+}  // namespace hl::gui
+
+namespace hl::gui {
+namespace {
+
+// The GUI's field is a journalled FieldRun: cut short, it resumes when asked for again, and
+// the resumed rows equal a fresh run's.
+TEST(FieldJobTest, ResumesFromItsJournalNextToTheCache) {
+  test::TempDir tmp;
+  auto ds = std::make_shared<const Dataset>(loadDataset(sourceRoot() / "datasets" / "room-panorama"));
+  FeatureCache cache(tmp.path() / "features.sqlite");
+  PlaybackOptions o;
+  CancelFlag cancel{false};
+  int reports = 0;
+  const JobContext cut(&cancel, [&](double, std::string_view) {
+    if (++reports == 4) cancel = true;
+  });
+  EXPECT_THROW(fieldJob(ds, "g_4_8", "alv", o, &cache, cut), Cancelled);
+  const auto journals = [&] {
+    std::vector<std::filesystem::path> out;
+    if (std::filesystem::exists(tmp.path() / "fields"))
+      for (const auto& e : std::filesystem::directory_iterator(tmp.path() / "fields")) out.push_back(e.path());
+    return out;
+  };
+  ASSERT_EQ(journals().size(), 1u);
+  EXPECT_GT(std::filesystem::file_size(journals().front()), 100u);  // the finished pairs
+  const std::vector<FieldRow> resumed = fieldJob(ds, "g_4_8", "alv", o, &cache, {});
+  EXPECT_TRUE(journals().empty());  // removed once complete
+  const std::vector<FieldRow> fresh = fieldJob(ds, "g_4_8", "alv", o, nullptr, {});
+  ASSERT_EQ(resumed.size(), fresh.size());
+  for (size_t i = 0; i < fresh.size(); ++i) {
+    EXPECT_EQ(resumed[i].current, fresh[i].current);
+    EXPECT_EQ(resumed[i].direction, fresh[i].direction) << fresh[i].current;
+  }
 }
 
 }  // namespace

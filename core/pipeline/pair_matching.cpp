@@ -1,10 +1,10 @@
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 
 #include <chrono>
 #include <stdexcept>
 
 #include "dataset/load.h"
-#include "features/correspondences.h"
+#include "pipeline/correspondences.h"
 
 namespace hl {
 

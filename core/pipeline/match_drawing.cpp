@@ -1,4 +1,4 @@
-#include "features/match_drawing.h"
+#include "pipeline/match_drawing.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "features/correspondences.h"
+#include "pipeline/correspondences.h"
 
 #include <cmath>
 #include <stdexcept>

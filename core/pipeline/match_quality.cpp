@@ -1,4 +1,4 @@
-#include "features/match_quality.h"
+#include "pipeline/match_quality.h"
 
 #include <algorithm>
 #include <cmath>

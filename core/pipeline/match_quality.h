@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "features/pair_matching.h"
 #include "geometry/pose.h"
+#include "pipeline/pair_matching.h"
 
 namespace hl {
 

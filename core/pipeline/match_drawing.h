@@ -6,7 +6,7 @@
 //   hl::writePng("matches.png", img);
 #include <opencv2/core/mat.hpp>
 
-#include "features/pair_matching.h"
+#include "pipeline/pair_matching.h"
 
 namespace hl {
 

@@ -1,4 +1,4 @@
-#include "eval/number_format.h"
+#include "util/number_format.h"
 
 #include <array>
 #include <charconv>
