@@ -10,6 +10,7 @@ hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
     feature_quality.cpp
     field_command.cpp
     home_command.cpp
+    home_report.cpp
     info_command.cpp
     match_command.cpp
     merge_command.cpp

@@ -15,6 +15,7 @@
 #include "feature_flags.h"
 #include "features/feature_blob.h"
 #include "jobs/parallel.h"
+#include "jobs/timing.h"
 #include "parse.h"
 
 namespace hl::cli {
@@ -22,8 +23,6 @@ namespace hl::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // "\rextract: 45 % 77/170 snapshots, 23.1/s" on stderr, at most ten times a second.
 class ProgressLine {

@@ -2,34 +2,22 @@
 // native format. Interrupted runs leave nothing behind (NativeWriter's partial folder).
 #include <chrono>
 
-#include <opencv2/imgproc.hpp>
 #include <ostream>
+#include <tuple>
 
 #include "commands.h"
-#include "util/errors.h"
-#include "dataset/native_format.h"
 #include "geometry/angles.h"
 #include "parse.h"
-#include "sim/random.h"
-#include "sim/render.h"
-#include "sim/sensors.h"
+#include "sim/simulate_dataset.h"
 #include "sim/views.h"
-#include "sim/world.h"
 
 namespace hl::cli {
 
 namespace {
 
-struct PlannedPose {
-  std::string id, set;
-  Pose pose;
-  std::optional<GridCell> cell;
-  std::optional<double> timestamp;
-};
-
 // "[NAME=]X,Y,HEADING[,ROLL,PITCH]" (metres, degrees).
-PlannedPose parsePoseSpec(const std::string& text, const std::string& option, const std::string& default_id) {
-  PlannedPose p;
+SimulatedPose parsePoseSpec(const std::string& text, const std::string& option, const std::string& default_id) {
+  SimulatedPose p;
   std::string body = text;
   p.id = default_id;
   if (const auto eq = text.find('='); eq != std::string::npos) {
@@ -95,134 +83,68 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
   try {
-    const World world = makeWorld(world_name, seed);
-    Dataset meta;
-    meta.name = name.empty() ? std::filesystem::path(out).filename().string() : name;
-    meta.description =
-        "simulated in world '" + world_name + "' by hominglab-cli simulate, seed " + std::to_string(seed);
-    for (size_t start = 0; start <= views_text.size();) {
-      const size_t comma = std::min(views_text.find(',', start), views_text.size());
-      const std::string v = views_text.substr(start, comma - start);
-      start = comma + 1;
+    SimulationRequest r;
+    r.world = world_name;
+    r.seed = seed;
+    r.name = name;
+    for (const std::string& v : splitList(views_text)) {
       if (v == "strip") {
         const auto [w, h] = parseSize(strip_size, "--strip-size");
-        meta.views.push_back(simStripSpec(w, h));
+        r.views.push_back(simStripSpec(w, h));
       } else if (v == "pano") {
         const auto [w, h] = parseSize(pano_size, "--pano-size");
-        meta.views.push_back(simPanoramaSpec(w, h));
+        r.views.push_back(simPanoramaSpec(w, h));
       } else if (v == "rgbd") {
         const auto [w, h] = parseSize(rgbd_size, "--rgbd-size");
-        meta.views.push_back(simRgbdSpec(w, h));
+        r.views.push_back(simRgbdSpec(w, h));
       } else if (v == "omni") {
-        meta.views.push_back(simOmniRawSpec(omni_size));
+        r.views.push_back(simOmniRawSpec(omni_size));
       } else {
         throw CLI::ValidationError("--views", "unknown view '" + v + "' (strip, pano, rgbd, omni)");
       }
     }
-
-    for (auto& v : meta.views) {
-      if (!no_depth) continue;
-      if (v.kind == ViewKind::StereoStrip || v.kind == ViewKind::Rgbd)
-        throw CLI::ValidationError("--no-depth", "view '" + v.name + "' (" + toString(v.kind) + ") needs depth");
-      v.depth.kind = DepthEncoding::Kind::None;
-    }
-
-    std::vector<PlannedPose> plan;
-    for (size_t k = 0; k < homes.size(); ++k) {
-      auto p = parsePoseSpec(homes[k], "--home", k == 0 ? "home" : "home-" + std::to_string(k));
-      p.set = kSetHome;
-      plan.push_back(p);
-    }
-    const bool default_grid = grid_text.empty() && route.empty() && poses.empty() && world.grid.has_value();
-    if (!grid_text.empty() || default_grid) {
+    if (r.views.empty()) throw CLI::ValidationError("--views", "names no view (strip, pano, rgbd, omni)");
+    r.grey = grey;
+    r.no_depth = no_depth;
+    for (size_t k = 0; k < homes.size(); ++k)
+      r.homes.push_back(parsePoseSpec(homes[k], "--home", k == 0 ? "home" : "home-" + std::to_string(k)));
+    r.use_world_grid = true;
+    if (!grid_text.empty()) {
       GridLayout g;
-      if (default_grid) {
-        g = *world.grid;
-      } else {
-        const auto [nx, ny] = parseSize(grid_text, "--grid");
-        const auto sp = parseNumbers(spacing_text, "--spacing", 1, 2);
-        g.nx = nx;
-        g.ny = ny;
-        g.spacing = {sp[0], sp.size() > 1 ? sp[1] : sp[0]};
-        if (!(g.spacing.x() > 0) || !(g.spacing.y() > 0)) throw CLI::ValidationError("--spacing", "must be positive");
-        if (!origin_text.empty()) {
-          const auto o = parseNumbers(origin_text, "--origin", 2, 2);
-          g.origin = {o[0], o[1]};
-        } else {
-          g.origin =
-              world.open_area.center() - 0.5 * Eigen::Vector2d((nx - 1) * g.spacing.x(), (ny - 1) * g.spacing.y());
-        }
+      std::tie(g.nx, g.ny) = parseSize(grid_text, "--grid");
+      const auto sp = parseNumbers(spacing_text, "--spacing", 1, 2);
+      g.spacing = {sp[0], sp.size() > 1 ? sp[1] : sp[0]};
+      if (!(g.spacing.x() > 0) || !(g.spacing.y() > 0)) throw CLI::ValidationError("--spacing", "must be positive");
+      if (!origin_text.empty()) {
+        const auto o = parseNumbers(origin_text, "--origin", 2, 2);
+        g.origin = {o[0], o[1]};
+        r.grid_origin_given = true;
       }
-      meta.grid = g;
-      for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i) {
-          PlannedPose p;
-          p.id = "g_" + std::to_string(i) + "_" + std::to_string(j);
-          p.set = kSetCurrent;
-          p.cell = GridCell{i, j};
-          const Eigen::Vector2d xy = g.position(*p.cell);
-          p.pose.x = xy.x();
-          p.pose.y = xy.y();
-          p.pose.heading = wrap(deg2rad(heading_deg));
-          p.pose.tilt = {deg2rad(roll_deg), deg2rad(pitch_deg)};
-          plan.push_back(p);
-        }
+      r.grid = g;
     }
-    for (size_t k = 0; k < route.size(); ++k) {
-      auto p = parsePoseSpec(route[k], "--route", "r_" + std::to_string(k));
-      if (p.pose.tilt.roll == 0 && p.pose.tilt.pitch == 0) p.pose.tilt = {deg2rad(roll_deg), deg2rad(pitch_deg)};
-      p.set = route_name;
-      p.timestamp = double(k);
-      plan.push_back(p);
-    }
-    for (size_t k = 0; k < poses.size(); ++k) {
-      auto p = parsePoseSpec(poses[k], "--pose", "p_" + std::to_string(k));
-      p.set = kSetCurrent;
-      plan.push_back(p);
-    }
-    if (plan.empty()) throw CLI::ValidationError("layout", "nothing to render: give --grid, --route, --pose or --home");
-
-    NativeWriter writer(out, meta, force);
-    const SensorNoise noise{deg2rad(imu_noise), deg2rad(compass_noise), sonar_noise};
-    const RenderOptions ropt{supersample, threads};
+    r.heading = deg2rad(heading_deg);
+    r.roll = deg2rad(roll_deg);
+    r.pitch = deg2rad(pitch_deg);
+    for (size_t k = 0; k < route.size(); ++k)
+      r.route.push_back(parsePoseSpec(route[k], "--route", "r_" + std::to_string(k)));
+    r.route_name = route_name;
+    for (size_t k = 0; k < poses.size(); ++k)
+      r.poses.push_back(parsePoseSpec(poses[k], "--pose", "p_" + std::to_string(k)));
+    r.noise = {deg2rad(imu_noise), deg2rad(compass_noise), sonar_noise};
+    r.render = {supersample, threads};
     const auto t0 = std::chrono::steady_clock::now();
-    for (size_t k = 0; k < plan.size(); ++k) {
-      if (io.cancel && io.cancel->load()) {
-        io.err << "\ninterrupted: nothing written to " << out << "\n";
-        return kExitInterrupted;
-      }
-      const PlannedPose& p = plan[k];
-      Rng rng(hashCombine(seed, k));
-      Snapshot s;
-      s.id = p.id;
-      s.set = p.set;
-      s.ground_truth = p.pose;
-      s.imu = simulateImu(p.pose, noise, rng);
-      s.compass = simulateCompass(p.pose, noise, rng);
-      s.sonar = simulateSonar(world, p.pose, meta.sonar, noise, rng);
-      s.cell = p.cell;
-      s.timestamp = p.timestamp;
-      std::vector<View> views;
-      for (const auto& spec : meta.views) {
-        View v = render(world, spec, p.pose, ropt);
-        if (grey) cv::cvtColor(v.image, v.image, cv::COLOR_BGR2GRAY);
-        views.push_back(std::move(v));
-      }
-      writer.add(std::move(s), views);
-      if (!quiet) {
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        io.err << "\rsimulate: " << (k + 1) << "/" << plan.size() << " snapshots, " << static_cast<int>(secs) << " s"
-               << std::flush;
-      }
-    }
-    if (io.cancel && io.cancel->load()) {
-      io.err << "\ninterrupted: nothing written to " << out << "\n";
-      return kExitInterrupted;
-    }
-    writer.commit();
+    const JobContext ctx(io.cancel, [&](double, std::string_view what) {
+      if (quiet) return;
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      io.err << "\rsimulate: " << what << ", " << static_cast<int>(secs) << " s" << std::flush;
+    });
+    const size_t n = simulateDataset(r, out, force, ctx);
     if (!quiet) io.err << "\n";
-    io.out << "wrote " << plan.size() << " snapshots to " << out << "\n";
+    io.out << "wrote " << n << " snapshots to " << out << "\n";
     return kExitOk;
+  } catch (const Cancelled&) {
+    io.err << "\ninterrupted: nothing written to " << out << "\n";
+    return kExitInterrupted;
   } catch (...) {
     return reportException(app.get_name(), io);
   }

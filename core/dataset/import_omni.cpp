@@ -6,11 +6,11 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_registry.h"
 #include "dataset/import_side_yaml.h"
 #include "geometry/angles.h"
+#include "util/errors.h"
 
 namespace hl {
 
@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kSide = "omni.yaml";
+constexpr const char* kOmniSide = "omni.yaml";
 
 // Radius in [r_inner, r_outer] where the (monotonic) elevation equals `el`.
 double radiusOf(const OmniRawModel& m, double el, bool rising) {
@@ -84,13 +84,13 @@ cv::Mat unwrapOmni(const cv::Mat& raw, const OmniRawModel& m, const PanoramaMode
 
 bool isOmniDataset(const fs::path& dir) {
   std::error_code ec;
-  return fs::is_regular_file(dir / kSide, ec);
+  return fs::is_regular_file(dir / kOmniSide, ec);
 }
 
 namespace {
 
 Dataset loadOmni(const fs::path& dir, const LoadOptions&) {
-  const fs::path side = dir / kSide;
+  const fs::path side = dir / kOmniSide;
   const YamlCtx y{side};
   const YAML::Node root = readSideYaml(y);
   std::vector<std::string> files;
@@ -169,7 +169,7 @@ Dataset loadOmni(const fs::path& dir, const LoadOptions&) {
 }  // namespace
 
 Dataset loadOmniDataset(const fs::path& dir, const LoadOptions& opt) {
-  return catchYaml(YamlCtx{dir / kSide}, [&] { return loadOmni(dir, opt); });
+  return catchYaml(YamlCtx{dir / kOmniSide}, [&] { return loadOmni(dir, opt); });
 }
 
 void checkOmniFiles(const Dataset& ds) {

@@ -7,14 +7,14 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "util/csv.h"
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_pattern.h"
 #include "dataset/import_registry.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/safe_path.h"
 #include "geometry/angles.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 
@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kSide = "panstack.yaml";
+constexpr const char* kPanStackSide = "panstack.yaml";
 
 FilePattern pattern(const YamlCtx& y, const YAML::Node& root, const std::string& key) {
   const YAML::Node n = y.required(root, key, key);
@@ -46,13 +46,13 @@ std::string join(const std::vector<std::string>& v) {
 
 bool isPanStackDatabase(const fs::path& dir) {
   std::error_code ec;
-  return fs::is_regular_file(dir / kSide, ec);
+  return fs::is_regular_file(dir / kPanStackSide, ec);
 }
 
 namespace {
 
 Dataset loadPanStack(const fs::path& dir, const LoadOptions&) {
-  const fs::path side = dir / kSide;
+  const fs::path side = dir / kPanStackSide;
   const YamlCtx y{side};
   const YAML::Node root = readSideYaml(y);
   const FilePattern img = pattern(y, root, "image"), dep = pattern(y, root, "depth");
@@ -108,7 +108,7 @@ Dataset loadPanStack(const fs::path& dir, const LoadOptions&) {
     }
     if (!pan)
       throw DatasetError(dir / name, 0, img.has("k") ? "k" : "pan",
-                         "pan in the name is not one of pans_deg in " + std::string(kSide));
+                         "pan in the name is not one of pans_deg in " + std::string(kPanStackSide));
     cells[{static_cast<int>(*x), static_cast<int>(*yy)}].by_pan[*pan] = *m;
   }
   if (cells.empty()) throw DatasetError(side, 0, "image", "no file matches the image pattern '" + img.text + "'");
@@ -167,7 +167,7 @@ Dataset loadPanStack(const fs::path& dir, const LoadOptions&) {
 }  // namespace
 
 Dataset loadPanStackDatabase(const fs::path& dir, const LoadOptions& opt) {
-  return catchYaml(YamlCtx{dir / kSide}, [&] { return loadPanStack(dir, opt); });
+  return catchYaml(YamlCtx{dir / kPanStackSide}, [&] { return loadPanStack(dir, opt); });
 }
 
 void checkPanStackFiles(const Dataset& ds) {

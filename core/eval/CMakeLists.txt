@@ -24,6 +24,7 @@ hominglab_add_library(hl_eval
     omni_structure_experiment.cpp
     playback_output.cpp
     playback_request.cpp
+    result_json.cpp
     playback_read.cpp
     plots.cpp
     rhsv_experiments.cpp

@@ -7,11 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/csv.h"
-#include "util/number_format.h"
 #include "eval/plots.h"
+#include "eval/result_json.h"
 #include "geometry/angles.h"
 #include "hominglab/version.h"
+#include "util/csv.h"
+#include "util/number_format.h"
 
 namespace hl {
 
@@ -25,12 +26,6 @@ std::string opt(const std::optional<Summary>& s, double Summary::*field, int dec
 
 double usPerVector(const BearingOnlyRow& r) {
   return r.vectors > 0 ? r.seconds / static_cast<double>(r.vectors) * 1e6 : 0.0;
-}
-
-Json summaryJson(const std::optional<Summary>& s) {
-  if (!s) return nullptr;
-  return Json{{"n", s->n},     {"mean", s->mean}, {"sd", s->sd},  {"median", s->median},
-              {"p90", s->p90}, {"min", s->min},   {"max", s->max}};
 }
 
 std::string axisLabel(const std::string& variable) {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "util/number_format.h"
 #include "geometry/angles.h"
+#include "util/number_format.h"
 
 namespace hl {
 

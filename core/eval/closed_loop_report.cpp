@@ -9,23 +9,18 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/experiments.h"
-#include "util/number_format.h"
 #include "eval/playback_output.h"
 #include "eval/plots.h"
+#include "eval/result_json.h"
 #include "eval/svg.h"
 #include "hominglab/version.h"
+#include "util/number_format.h"
 
 namespace hl {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-Json summaryJson(const std::optional<Summary>& s) {
-  if (!s) return nullptr;
-  return Json{{"n", s->n},     {"mean", s->mean}, {"sd", s->sd},  {"median", s->median},
-              {"p90", s->p90}, {"min", s->min},   {"max", s->max}};
-}
 
 Json optionalJson(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 

@@ -6,13 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "util/csv.h"
-#include "util/errors.h"
 #include "eval/experiments.h"
-#include "util/number_format.h"
 #include "features/extractor.h"
 #include "homing/preset.h"
 #include "sim/random.h"
+#include "util/csv.h"
+#include "util/errors.h"
+#include "util/number_format.h"
 
 namespace hl {
 

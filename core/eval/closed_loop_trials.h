@@ -42,6 +42,11 @@
 
 namespace hl {
 
+// Trial poses come from their own stream of the trial's seed, drawn by rejection sampling
+// with at most this many draws.
+inline constexpr std::uint64_t kTrialPoseStream = 0x706f736573ULL;  // "poses"
+inline constexpr int kMaxPoseDraws = 100000;
+
 struct ClosedLoopOptions {
   int trials = 10;                         // per condition (Fang & Lyons 2018: 10)
   std::uint64_t seed = 1;                  // base of every trial's seed

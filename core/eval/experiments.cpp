@@ -2,10 +2,10 @@
 
 #include <stdexcept>
 
-#include "util/csv.h"
 #include "eval/bearing_only_fields_experiment.h"
 #include "eval/omni_structure_experiment.h"
 #include "eval/rhsv_experiments.h"
+#include "util/csv.h"
 
 namespace hl {
 

@@ -5,8 +5,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "eval/field_report.h"
-#include "util/number_format.h"
 #include "geometry/angles.h"
+#include "util/number_format.h"
 
 namespace hl {
 

@@ -7,17 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/closed_loop_report.h"
-#include "util/number_format.h"
 #include "sim/views.h"
+#include "util/number_format.h"
 
 namespace hl {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-constexpr std::uint64_t kPoseStream = 0x706f736573ULL;  // "poses"
-constexpr int kMaxDraws = 100000;
 
 // Goedemé et al. 2005 V-B, measured on an 800 MHz laptop.
 constexpr double kPaperStructurelessMs = 0.44;
@@ -143,14 +140,14 @@ OmniStructureOptions omniStructureOptions(const ExperimentArgs& a) {
 }
 
 TrialPoses omniStructurePoses(const OmniStructureOptions& o, int trial) {
-  Rng rng(hashCombine(trialSeed(o.base, trial), kPoseStream));
+  Rng rng(hashCombine(trialSeed(o.base, trial), kTrialPoseStream));
   const Eigen::AlignedBox2d open = makeWorld(o.world, 1).open_area;
   const Eigen::AlignedBox2d home_area(open.min() + Eigen::Vector2d(1.0, 1.0), open.max() - Eigen::Vector2d(1.0, 1.0));
   const Eigen::AlignedBox2d start_area(open.min() + Eigen::Vector2d(0.3, 0.3), open.max() - Eigen::Vector2d(0.3, 0.3));
   TrialPoses p;
   const Eigen::Vector2d h = uniformIn(rng, home_area);
   p.home = Pose{.x = h.x(), .y = h.y(), .heading = rng.uniform(-kPi, kPi)};
-  for (int k = 0; k < kMaxDraws; ++k) {
+  for (int k = 0; k < kMaxPoseDraws; ++k) {
     const double r = rng.uniform(o.min_start_distance, o.max_start_distance), b = rng.uniform(-kPi, kPi);
     const Eigen::Vector2d s = h + r * Eigen::Vector2d(std::cos(b), std::sin(b));
     if (!start_area.contains(s)) continue;

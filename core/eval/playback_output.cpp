@@ -7,12 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/csv.h"
 #include "eval/experiment_output.h"
-#include "util/number_format.h"
 #include "eval/plots.h"
+#include "eval/result_json.h"
 #include "eval/svg.h"
 #include "geometry/angles.h"
+#include "util/csv.h"
+#include "util/number_format.h"
 
 namespace hl {
 
@@ -24,14 +25,6 @@ std::string deg(double rad) { return formatFixed(rad2deg(rad), 3); }
 std::string metres(double m) { return formatFixed(m, 4); }
 std::string ms(double seconds) { return formatFixed(seconds * 1e3, 3); }
 std::string optional(const std::optional<double>& v, std::string (*f)(double)) { return v ? f(*v) : ""; }
-
-Json poseJson(const Pose& p) {
-  return Json{{"x_m", p.x},
-              {"y_m", p.y},
-              {"heading_deg", rad2deg(p.heading)},
-              {"roll_deg", rad2deg(p.tilt.roll)},
-              {"pitch_deg", rad2deg(p.tilt.pitch)}};
-}
 
 double meanMs(const PlaybackRun& run, double PlaybackStep::*field) {
   if (run.steps.empty()) return 0.0;

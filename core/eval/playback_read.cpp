@@ -6,10 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/csv.h"
-#include "util/errors.h"
 #include "dataset/import_text.h"
 #include "geometry/angles.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/result_json.h"
 #include "features/feature_option_tables.h"
 #include "geometry/angles.h"
 #include "homing/preset_fields.h"
@@ -27,14 +28,6 @@ std::string at(const Pose& p) { return "(" + formatFixed(p.x, 3) + ", " + format
 
 // Degrees as a user would have typed them: the decimal that reads back to these radians.
 double degrees(double radians) { return *parseNumber(formatDegreesExact(radians)); }
-
-Json poseJson(const Pose& p) {
-  return {{"x_m", p.x},
-          {"y_m", p.y},
-          {"heading_deg", rad2deg(p.heading)},
-          {"roll_deg", rad2deg(p.tilt.roll)},
-          {"pitch_deg", rad2deg(p.tilt.pitch)}};
-}
 
 std::string poseText(const Pose& p) {
   return formatNumber(p.x) + "," + formatNumber(p.y) + "," + formatDegreesExact(p.heading);

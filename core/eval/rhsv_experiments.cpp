@@ -5,15 +5,12 @@
 #include <stdexcept>
 
 #include "eval/closed_loop_report.h"
-#include "util/number_format.h"
 #include "sim/views.h"
+#include "util/number_format.h"
 
 namespace hl {
 
 namespace {
-
-constexpr std::uint64_t kPoseStream = 0x706f736573ULL;  // "poses": the trial's pose draws
-constexpr int kMaxDraws = 100000;                       // rejection sampling bound
 
 const char* kStripHelp = "WxH of each of the 5 stereo strip sub-images (Fang & Lyons 2018: 320x240)";
 
@@ -136,13 +133,13 @@ RhsvClutterOptions rhsvClutterOptions(const ExperimentArgs& a) {
 }
 
 TrialPoses rhsvTiltPoses(const RhsvTiltOptions& o, int trial, bool any_start) {
-  Rng rng(hashCombine(trialSeed(o.base, trial), kPoseStream));
+  Rng rng(hashCombine(trialSeed(o.base, trial), kTrialPoseStream));
   const Eigen::AlignedBox2d home_area(Eigen::Vector2d(-1.2, -1.2), Eigen::Vector2d(1.2, 1.2));
   const Eigen::AlignedBox2d start_area(Eigen::Vector2d(-1.7, -1.7), Eigen::Vector2d(1.7, 1.7));
   TrialPoses p;
   const Eigen::Vector2d h = uniformIn(rng, home_area);
   p.home = Pose{.x = h.x(), .y = h.y(), .heading = rng.uniform(-kPi, kPi)};
-  for (int k = 0; k < kMaxDraws; ++k) {
+  for (int k = 0; k < kMaxPoseDraws; ++k) {
     const Eigen::Vector2d s = uniformIn(rng, start_area);
     if ((s - h).norm() < o.min_start_distance) continue;
     const Eigen::Vector2d across(-std::sin(p.home.heading), std::cos(p.home.heading));
@@ -155,7 +152,7 @@ TrialPoses rhsvTiltPoses(const RhsvTiltOptions& o, int trial, bool any_start) {
 }
 
 TrialPoses rhsvClutterPoses(const RhsvClutterOptions& o, int trial) {
-  Rng rng(hashCombine(trialSeed(o.base, trial), kPoseStream));
+  Rng rng(hashCombine(trialSeed(o.base, trial), kTrialPoseStream));
   const World w = makeWorld(o.world, 1);
   TrialPoses p;
   const Eigen::Vector2d h = uniformIn(rng, w.home_area);

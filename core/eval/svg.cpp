@@ -9,14 +9,14 @@ namespace hl {
 
 namespace {
 
-std::string num(double v) {
+std::string svgNum(double v) {
   if (!std::isfinite(v)) throw std::invalid_argument("SvgWriter: coordinates must be finite");
   return formatShort(v, 2);
 }
 
 std::string points(const std::vector<Eigen::Vector2d>& pts) {
   std::string s;
-  for (const auto& p : pts) s += (s.empty() ? "" : " ") + num(p.x()) + "," + num(p.y());
+  for (const auto& p : pts) s += (s.empty() ? "" : " ") + svgNum(p.x()) + "," + svgNum(p.y());
   return s;
 }
 
@@ -67,15 +67,15 @@ SvgWriter::SvgWriter(double width, double height) : width_(width), height_(heigh
 
 std::string SvgWriter::style(const SvgStyle& s) const {
   std::string a = " fill=\"" + svgEscape(s.fill) + "\" stroke=\"" + svgEscape(s.stroke) + "\"";
-  if (s.stroke != "none") a += " stroke-width=\"" + num(s.stroke_width) + "\"";
+  if (s.stroke != "none") a += " stroke-width=\"" + svgNum(s.stroke_width) + "\"";
   if (!s.dash.empty()) a += " stroke-dasharray=\"" + svgEscape(s.dash) + "\"";
-  if (s.opacity < 1.0) a += " opacity=\"" + num(std::max(0.0, s.opacity)) + "\"";
+  if (s.opacity < 1.0) a += " opacity=\"" + svgNum(std::max(0.0, s.opacity)) + "\"";
   return a;
 }
 
 void SvgWriter::line(double x1, double y1, double x2, double y2, const SvgStyle& s) {
-  body_ += "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" + num(y2) + "\"" +
-           style(s) + "/>\n";
+  body_ += "<line x1=\"" + svgNum(x1) + "\" y1=\"" + svgNum(y1) + "\" x2=\"" + svgNum(x2) + "\" y2=\"" + svgNum(y2) +
+           "\"" + style(s) + "/>\n";
 }
 
 void SvgWriter::polyline(const std::vector<Eigen::Vector2d>& pts, const SvgStyle& s) {
@@ -89,26 +89,26 @@ void SvgWriter::polygon(const std::vector<Eigen::Vector2d>& pts, const SvgStyle&
 }
 
 void SvgWriter::rect(double x, double y, double w, double h, const SvgStyle& s) {
-  body_ += "<rect x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" + num(std::max(0.0, w)) + "\" height=\"" +
-           num(std::max(0.0, h)) + "\"" + style(s) + "/>\n";
+  body_ += "<rect x=\"" + svgNum(x) + "\" y=\"" + svgNum(y) + "\" width=\"" + svgNum(std::max(0.0, w)) +
+           "\" height=\"" + svgNum(std::max(0.0, h)) + "\"" + style(s) + "/>\n";
 }
 
 void SvgWriter::circle(double cx, double cy, double r, const SvgStyle& s) {
-  body_ +=
-      "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(std::max(0.0, r)) + "\"" + style(s) + "/>\n";
+  body_ += "<circle cx=\"" + svgNum(cx) + "\" cy=\"" + svgNum(cy) + "\" r=\"" + svgNum(std::max(0.0, r)) + "\"" +
+           style(s) + "/>\n";
 }
 
 void SvgWriter::text(double x, double y, const std::string& text, const SvgTextStyle& s) {
   const char* anchor = s.anchor == SvgAnchor::Middle ? "middle" : (s.anchor == SvgAnchor::End ? "end" : "start");
-  body_ += "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" font-size=\"" + num(s.size) + "\" text-anchor=\"" + anchor +
-           "\" fill=\"" + svgEscape(s.fill) + "\"";
+  body_ += "<text x=\"" + svgNum(x) + "\" y=\"" + svgNum(y) + "\" font-size=\"" + svgNum(s.size) + "\" text-anchor=\"" +
+           anchor + "\" fill=\"" + svgEscape(s.fill) + "\"";
   if (s.bold) body_ += " font-weight=\"bold\"";
-  if (s.rotate != 0.0) body_ += " transform=\"rotate(" + num(s.rotate) + " " + num(x) + " " + num(y) + ")\"";
+  if (s.rotate != 0.0) body_ += " transform=\"rotate(" + svgNum(s.rotate) + " " + svgNum(x) + " " + svgNum(y) + ")\"";
   body_ += ">" + svgEscape(text) + "</text>\n";
 }
 
 void SvgWriter::beginGroup(double dx, double dy) {
-  body_ += "<g transform=\"translate(" + num(dx) + " " + num(dy) + ")\">\n";
+  body_ += "<g transform=\"translate(" + svgNum(dx) + " " + svgNum(dy) + ")\">\n";
   ++open_groups_;
 }
 
@@ -122,8 +122,8 @@ std::string SvgWriter::str() const {
   if (open_groups_ != 0) throw std::logic_error("SvgWriter: a group is still open");
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
          "width=\"" +
-         num(width_) + "\" height=\"" + num(height_) + "\" viewBox=\"0 0 " + num(width_) + " " + num(height_) +
-         "\" font-family=\"sans-serif\">\n" + body_ + "</svg>\n";
+         svgNum(width_) + "\" height=\"" + svgNum(height_) + "\" viewBox=\"0 0 " + svgNum(width_) + " " +
+         svgNum(height_) + "\" font-family=\"sans-serif\">\n" + body_ + "</svg>\n";
 }
 
 }  // namespace hl

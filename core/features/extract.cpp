@@ -12,16 +12,10 @@
 #include "features/colour_moments.h"
 #include "features/column_segments.h"
 #include "features/detectors.h"
+#include "util/yaml_util.h"
 
 namespace hl {
 namespace {
-
-// Shortest text that reads back to the same double, so keys are canonical.
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 bool known(const std::string& name) {
   const std::vector<std::string> names = extractorNames();
@@ -105,13 +99,13 @@ std::string ExtractorOptions::key() const {
   constexpr int kExtractionVersion = 1;
   k << name << ";v=" << kExtractionVersion << ";n=" << max_features;
   if (name == "sift" || name == "sift-upright")
-    k << ";layers=" << sift_octave_layers << ";contrast=" << num(sift_contrast_threshold)
-      << ";edge=" << num(sift_edge_threshold) << ";sigma=" << num(sift_sigma);
+    k << ";layers=" << sift_octave_layers << ";contrast=" << formatNumber(sift_contrast_threshold)
+      << ";edge=" << formatNumber(sift_edge_threshold) << ";sigma=" << formatNumber(sift_sigma);
   if (name == "orb")
-    k << ";levels=" << orb_levels << ";scale=" << num(orb_scale_factor) << ";fast=" << orb_fast_threshold;
-  if (name == "akaze") k << ";threshold=" << num(akaze_threshold);
+    k << ";levels=" << orb_levels << ";scale=" << formatNumber(orb_scale_factor) << ";fast=" << orb_fast_threshold;
+  if (name == "akaze") k << ";threshold=" << formatNumber(akaze_threshold);
   if (name == "column-segments")
-    k << ";gradient=" << num(segment_min_gradient) << ";length=" << segment_min_length
+    k << ";gradient=" << formatNumber(segment_min_gradient) << ";length=" << segment_min_length
       << ";step=" << segment_column_step;
   k << ";colour=" << (colour ? 1 : 0) << ";seam=" << seam_margin;
   return k.str();

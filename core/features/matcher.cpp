@@ -12,6 +12,8 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/flann.hpp>
 
+#include "util/yaml_util.h"
+
 namespace hl {
 namespace {
 
@@ -21,13 +23,6 @@ using Neighbours = std::vector<std::vector<cv::DMatch>>;
 constexpr int kKdTrees = 4;       // randomised KD-trees (float descriptors)
 constexpr int kFlannChecks = 32;  // leaves visited per query (>= 99 % of brute force's ratio-test survivors found)
 constexpr int kLshTables = 12, kLshKeyBits = 20, kLshProbeLevel = 2;  // binary descriptors (OpenCV's example)
-
-// Shortest text that reads back to the same double, so keys are canonical.
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string describe(const cv::Mat& d) {
   const std::string type = d.type() == CV_32F ? "CV_32F" : d.type() == CV_8U ? "CV_8U" : cv::typeToString(d.type());
@@ -116,9 +111,10 @@ std::string MatchOptions::check() const {
 
 std::string MatchOptions::key() const {
   std::ostringstream k;
-  k << matcher << ";ratio=" << num(ratio) << ";mutual=" << (mutual ? 1 : 0) << ";colour=" << num(max_colour_distance)
-    << ";geometric=" << geometric;
-  if (geometric == "epipolar") k << ";threshold=" << num(epipolar_threshold_deg) << ";iterations=" << ransac_iterations;
+  k << matcher << ";ratio=" << formatNumber(ratio) << ";mutual=" << (mutual ? 1 : 0)
+    << ";colour=" << formatNumber(max_colour_distance) << ";geometric=" << geometric;
+  if (geometric == "epipolar")
+    k << ";threshold=" << formatNumber(epipolar_threshold_deg) << ";iterations=" << ransac_iterations;
   if (geometric == "epipolar" || matcher == "flann") k << ";seed=" << seed;
   return k.str();
 }

@@ -4,17 +4,12 @@
 #include <stdexcept>
 
 #include "dataset/load.h"
+#include "jobs/timing.h"
 #include "pipeline/correspondences.h"
 
 namespace hl {
 
-namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string FeatureOptions::check() const {
   if (std::string e = extractor.check(); !e.empty()) return e;

@@ -2,9 +2,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "playback/environment.h"
+#include "util/errors.h"
 
 namespace hl {
 

@@ -8,7 +8,7 @@ namespace hl {
 
 namespace {
 
-bool positiveFinite(double v) { return std::isfinite(v) && v > 0; }
+bool positiveAndFinite(double v) { return std::isfinite(v) && v > 0; }
 
 // Obstacles farther than this outside the open area are left out of the plotted extent
 // (the field world's landmarks reach 20 m; its open area is 7 m wide).
@@ -24,8 +24,8 @@ std::string WorldEnvironmentOptions::check() const {
   if (render.supersample < 1 || render.supersample > 16) e << "render.supersample must be in 1..16; ";
   if (render.threads < 0) e << "render.threads must be >= 0; ";
   if (!(robot_radius >= 0) || !std::isfinite(robot_radius)) e << "robot_radius must be >= 0; ";
-  if (!positiveFinite(robot_height)) e << "robot_height must be positive; ";
-  if (!positiveFinite(collision_step)) e << "collision_step must be positive; ";
+  if (!positiveAndFinite(robot_height)) e << "robot_height must be positive; ";
+  if (!positiveAndFinite(collision_step)) e << "collision_step must be positive; ";
   std::string s = e.str();
   if (!s.empty()) s.resize(s.size() - 2);
   return s;

@@ -3,18 +3,13 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "pipeline/correspondences.h"
 #include "features/matcher.h"
+#include "jobs/timing.h"
+#include "pipeline/correspondences.h"
 
 namespace hl {
 
-namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 HomeMatcher::HomeMatcher(View home, FeatureOptions options, FeatureCache* cache)
     : home_(std::move(home)), options_(std::move(options)), cache_(cache) {

@@ -5,8 +5,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "pipeline/correspondences.h"
 #include "geometry/angles.h"
+#include "pipeline/correspondences.h"
 
 namespace hl {
 

@@ -11,6 +11,7 @@
 #include "homing/hsv.h"
 #include "homing/registry.h"
 #include "homing/rhsv.h"
+#include "jobs/timing.h"
 #include "nav/sonar_histogram.h"
 #include "playback/home_matcher.h"
 #include "playback/match_tracker.h"
@@ -20,8 +21,6 @@ namespace hl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 bool positiveFinite(double v) { return std::isfinite(v) && v > 0; }
 
 double planarDistance(const Pose& a, const Pose& b) { return std::hypot(a.x - b.x, a.y - b.y); }

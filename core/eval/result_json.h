@@ -1,0 +1,18 @@
+#pragma once
+// JSON pieces every result writer shares, so each is written one way: a Summary's
+// statistics and a pose (metres and degrees).
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "eval/statistics.h"
+#include "geometry/pose.h"
+
+namespace hl {
+
+// {"n", "mean", "sd", "median", "p90", "min", "max"}, null without a summary.
+nlohmann::ordered_json summaryJson(const std::optional<Summary>& s);
+// {"x_m", "y_m", "heading_deg", "roll_deg", "pitch_deg"}.
+nlohmann::ordered_json poseJson(const Pose& p);
+
+}  // namespace hl
