@@ -8,6 +8,7 @@
 #   ./dev.sh fuzz [S]  build the libFuzzer targets with clang in build-fuzz and run each S seconds (default 20)
 # Safe to run repeatedly: apt runs only when a package is missing.
 # HOMINGLAB_DEBUG_INFO=lines builds with line tables only (-g1: faster to compile; CI uses it).
+# HOMINGLAB_UNITY_BUILD=ON compiles sources in batches (a clean build in half the time; CI uses it).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -41,7 +42,8 @@ build() {
   local werror=OFF
   [ "${CI:-}" = "true" ] && werror=ON
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=${BUILD_TYPE:-RelWithDebInfo} \
-    -DHOMINGLAB_WERROR=${HOMINGLAB_WERROR:-$werror} -DHOMINGLAB_DEBUG_INFO=${HOMINGLAB_DEBUG_INFO:-full} >/dev/null
+    -DHOMINGLAB_WERROR=${HOMINGLAB_WERROR:-$werror} -DHOMINGLAB_DEBUG_INFO=${HOMINGLAB_DEBUG_INFO:-full} \
+    -DHOMINGLAB_UNITY_BUILD=${HOMINGLAB_UNITY_BUILD:-OFF} >/dev/null
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
@@ -53,7 +55,8 @@ run_tests() {
 sanitize() {
   local dir=build-asan
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=OFF \
-    -DHOMINGLAB_BUILD_BENCHMARKS=OFF -DHOMINGLAB_WERROR=OFF -DHOMINGLAB_DEBUG_INFO=lines >/dev/null
+    -DHOMINGLAB_BUILD_BENCHMARKS=OFF -DHOMINGLAB_WERROR=OFF -DHOMINGLAB_DEBUG_INFO=lines \
+    -DHOMINGLAB_UNITY_BUILD=${HOMINGLAB_UNITY_BUILD:-OFF} >/dev/null
   cmake --build "$dir" -j "$JOBS"
   # A failed program runs once more: LeakSanitizer's exit-time tracer can crash under load
   # ("Tracer caught signal 11" after all of features_match_test's tests had passed, once, on

@@ -32,6 +32,16 @@ endif()
 if(HOMINGLAB_LINKER)
   add_link_options(-fuse-ld=${HOMINGLAB_LINKER})
 endif()
+# HOMINGLAB_UNITY_BUILD=ON compiles each target's sources in batches of 8 (CMake's unity
+# build): the heavy shared headers (Eigen, OpenCV, nlohmann/json, CLI11, GoogleTest) are parsed
+# once per batch instead of once per file, which halves a clean build (README, "CI stage
+# times"). Off by default, because an edit then recompiles its whole batch; CI turns it on.
+# It needs every file's internal names (anonymous namespaces) to differ from its neighbours'.
+option(HOMINGLAB_UNITY_BUILD "compile each target's sources in batches (faster clean builds)" OFF)
+if(HOMINGLAB_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 find_program(HOMINGLAB_CCACHE ccache)
 if(HOMINGLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${HOMINGLAB_CCACHE})

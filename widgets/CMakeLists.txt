@@ -44,4 +44,6 @@ hominglab_add_library(hl_view3d
     vtk_scene.cpp
   DEPS hl_widgets hl_dataset hl_geometry Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
 set_target_properties(hl_view3d PROPERTIES AUTOMOC ON)
+# Its Layers struct holds anonymous-namespace types: fine in a .cpp, -Wsubobject-linkage in a unity batch.
+set_source_files_properties(vtk_scene.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 vtk_module_autoinit(TARGETS hl_view3d MODULES ${VTK_LIBRARIES})

@@ -15,8 +15,8 @@
 namespace hl {
 
 namespace {
-constexpr double kMinZoom = 1.0 / 64.0;
-constexpr double kMaxZoom = 64.0;
+constexpr double kMinPairZoom = 1.0 / 64.0;
+constexpr double kMaxPairZoom = 64.0;
 constexpr double kFeatureHitPx = 6.0;  // screen px around a feature that hover and click accept
 constexpr double kLineHitPx = 4.0;     // screen px around a line that a click accepts
 constexpr int kClickSlopPx = 3;        // a press and release closer than this is a click, not a drag
@@ -45,7 +45,7 @@ void CorrespondenceView::fitToWindow() {
 
 void CorrespondenceView::zoomAt(QPoint view_pos, double factor) {
   if (!pair_) return;
-  const double target = std::clamp(zoom() * factor, kMinZoom, kMaxZoom);
+  const double target = std::clamp(zoom() * factor, kMinPairZoom, kMaxPairZoom);
   const QPointF anchor = view_->mapToScene(view_pos);
   view_->scale(target / zoom(), target / zoom());
   // Scroll so that the scene point under the mouse stays under it.

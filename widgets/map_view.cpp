@@ -15,9 +15,9 @@
 namespace hl {
 
 namespace {
-constexpr double kClickRadius = 8.0;                // px
-constexpr int kDragThreshold = 4;                   // px of movement before a press becomes a pan
-constexpr double kMinZoom = 0.2, kMaxZoom = 200.0;  // relative to the fitted scale
+constexpr double kClickRadius = 8.0;                      // px
+constexpr int kDragThreshold = 4;                         // px of movement before a press becomes a pan
+constexpr double kMinMapZoom = 0.2, kMaxMapZoom = 200.0;  // relative to the fitted scale
 }  // namespace
 
 MapView::MapView(QWidget* parent) : QWidget(parent) {
@@ -174,9 +174,9 @@ void MapView::wheelEvent(QWheelEvent* event) {
   if (delta == 0) return;
   const MapTransform t = transform();
   const double fitted = mapTransform(scene_, QRectF(rect())).scale;
-  // One notch (120) zooms by sqrt(2); the zoom stays within [kMinZoom, kMaxZoom] of the fit.
+  // One notch (120) zooms by sqrt(2); the zoom stays within [kMinMapZoom, kMaxMapZoom] of the fit.
   const double wanted = t.scale * std::pow(2.0, delta / 240.0);
-  const double scale = std::clamp(wanted, kMinZoom * fitted, kMaxZoom * fitted);
+  const double scale = std::clamp(wanted, kMinMapZoom * fitted, kMaxMapZoom * fitted);
   user_ = t.zoomedAround(event->position(), scale / t.scale);
   update();
   event->accept();
