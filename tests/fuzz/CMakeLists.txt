@@ -26,6 +26,7 @@ set(HL_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-reco
 add_compile_options(${HL_FUZZ_FLAGS})
 add_link_options(-fsanitize=address,undefined)
 
+add_subdirectory(${HOMINGLAB_SOURCE_ROOT}/core/util core/util)
 add_subdirectory(${HOMINGLAB_SOURCE_ROOT}/core/geometry core/geometry)
 add_subdirectory(${HOMINGLAB_SOURCE_ROOT}/core/jobs core/jobs)
 add_subdirectory(${HOMINGLAB_SOURCE_ROOT}/core/dataset core/dataset)
