@@ -30,6 +30,11 @@ namespace hl::cli {
 
 class OptionFlags {
  public:
+  // The flags added to an app point into this object: it must stay where it is.
+  OptionFlags() = default;
+  OptionFlags(const OptionFlags&) = delete;
+  OptionFlags& operator=(const OptionFlags&) = delete;
+
   template <class T>
   void add(CLI::App& app, const OptionTable<T>& table, T& target, bool dedicated = true) {
     for (const auto& f : table)
