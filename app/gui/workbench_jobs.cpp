@@ -72,9 +72,7 @@ std::vector<FieldRow> fieldJob(const std::shared_ptr<const Dataset>& ds, const s
   r.options = o;
   // Journalled next to the feature cache: a field cut short (the window closed, the app
   // killed, a newer request) resumes where it stopped when it is asked for again.
-  if (cache)
-    r.journal = std::filesystem::path(cache->path()).parent_path() / "fields" /
-                (fnv1aHex(gridFieldFingerprint(*ds, r.homes, o)) + ".journal");
+  if (cache) r.journal_dir = std::filesystem::path(cache->path()).parent_path() / "fields";
   FieldRun run(*ds, r);
   return run.run(cache, ctx).rows;
 }

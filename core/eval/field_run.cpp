@@ -75,10 +75,12 @@ FieldRun::FieldRun(const Dataset& ds, FieldRequest request) : ds_(ds), r_(std::m
                                 "' must name a file not ending in .json (e.g. field.csv)");
   if (!r_.plot.empty() && r_.plot.extension() != ".svg")
     throw std::invalid_argument("--plot: '" + r_.plot.string() + "' must end in .svg (the PNG goes next to it)");
+  const std::string fingerprint = gridFieldFingerprint(ds_, r_.homes, r_.options);
   if (r_.journal.empty() && !r_.out.empty()) r_.journal = r_.out.string() + ".journal";
+  if (r_.journal.empty() && !r_.journal_dir.empty()) r_.journal = r_.journal_dir / (fnv1aHex(fingerprint) + ".journal");
   if (r_.journal.empty()) return;
   if (r_.restart) fs::remove(r_.journal);
-  journal_ = std::make_unique<Journal>(r_.journal, gridFieldFingerprint(ds_, r_.homes, r_.options));
+  journal_ = std::make_unique<Journal>(r_.journal, fingerprint);
 }
 
 FieldRun::~FieldRun() = default;

@@ -23,15 +23,16 @@
 namespace hl {
 
 struct FieldRequest {
-  std::vector<std::string> homes;   // snapshot ids with ground truth
-  GridFieldOptions options;         // methods, homing and feature options, threads, shard
-  ReturnRatioOptions return_ratio;  // defaults from the grid
-  std::string preset;               // recorded in the JSON ("" = none)
-  std::filesystem::path out;        // the rows' CSV ("" = write nothing); the JSON next to it
-  std::filesystem::path plot;       // "": no plots; else FILE.svg (+ .png), per home and method
-                                    // STEM-HOME-METHOD.svg when there is more than one
-  std::filesystem::path journal;    // "": OUT.journal when out is set, else no journal
-  bool restart = false;             // discard an earlier journal instead of resuming it
+  std::vector<std::string> homes;     // snapshot ids with ground truth
+  GridFieldOptions options;           // methods, homing and feature options, threads, shard
+  ReturnRatioOptions return_ratio;    // defaults from the grid
+  std::string preset;                 // recorded in the JSON ("" = none)
+  std::filesystem::path out;          // the rows' CSV ("" = write nothing); the JSON next to it
+  std::filesystem::path plot;         // "": no plots; else FILE.svg (+ .png), per home and method
+                                      // STEM-HOME-METHOD.svg when there is more than one
+  std::filesystem::path journal;      // "": OUT.journal when out is set, else journal_dir's, else none
+  std::filesystem::path journal_dir;  // a folder: the journal is FINGERPRINT.journal there (the GUI's)
+  bool restart = false;               // discard an earlier journal instead of resuming it
 };
 
 struct FieldResult {

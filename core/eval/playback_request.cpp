@@ -1,5 +1,6 @@
 #include "eval/playback_request.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -34,17 +35,17 @@ std::string poseText(const Pose& p) {
 }
 
 template <class T>
-T get(const nlohmann::json& j, const char* key, T fallback, const std::filesystem::path& file) {
+T get(const Json& j, const char* key, T fallback, const std::filesystem::path& file) {
   const auto it = j.find(key);
   if (it == j.end() || it->is_null()) return fallback;
   try {
     return it->get<T>();
-  } catch (const nlohmann::json::exception&) {
+  } catch (const Json::exception&) {
     throw DatasetError(file, 0, std::string("options.") + key, "wrong type: " + it->dump());
   }
 }
 
-Pose poseFrom(const nlohmann::json& j, const char* key, const std::filesystem::path& file) {
+Pose poseFrom(const Json& j, const char* key, const std::filesystem::path& file) {
   Pose p;
   const auto it = j.find(key);
   if (it == j.end() || !it->is_object()) return p;
@@ -167,21 +168,26 @@ std::string playbackRequestJson(const PlaybackRequest& r, const PlaybackSetup& s
 
 PlaybackRequest playbackRequestFromJson(const std::string& json, const std::filesystem::path& file,
                                         std::filesystem::path* dataset) {
-  nlohmann::json j;
+  Json j;
   try {
-    j = nlohmann::json::parse(json);
-  } catch (const nlohmann::json::exception& e) {
+    j = Json::parse(json);
+  } catch (const Json::exception& e) {
     throw DatasetError(file, 0, "options", e.what());
   }
   if (!j.is_object()) throw DatasetError(file, 0, "options", "expected an object");
   PlaybackRequest r;
   PlaybackOptions& o = r.options;
   if (const auto all = j.find("all"); all != j.end()) {
-    const nlohmann::ordered_json a = nlohmann::ordered_json::parse(all->dump());
-    applyOptionsJson(playbackOptionTable(), a, file, o, true);
-    applyOptionsJson(extractorOptionTable(), a, file, o.features.extractor, true);
-    applyOptionsJson(matchOptionTable(), a, file, o.features.match, true);
-    applyOptionsJson(presetFields(), a, file, o.homing, true);
+    // Each table reads its own sections; a section none of them has is an error, not skipped.
+    applyOptionsJson(playbackOptionTable(), *all, file, o, true);
+    applyOptionsJson(extractorOptionTable(), *all, file, o.features.extractor, true);
+    applyOptionsJson(matchOptionTable(), *all, file, o.features.match, true);
+    applyOptionsJson(presetFields(), *all, file, o.homing, true);
+    const auto sections = presetSections();
+    for (const auto& [section, keys] : all->items())
+      if (section != "playback" && section != "motion" && section != "extractor" && section != "match" &&
+          std::find(sections.begin(), sections.end(), section) == sections.end())
+        throw DatasetError(file, 0, "options.all." + section, "unknown option section");
   } else {  // runs written before "all": the flat keys
     o.method = get<std::string>(j, "method", o.method, file);
     o.seed = get<unsigned long long>(j, "seed", o.seed, file);

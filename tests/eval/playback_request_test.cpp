@@ -107,6 +107,19 @@ TEST(PlaybackRequest, BadRequestsNameTheField) {
   }
   EXPECT_THROW(playbackRequestFromJson("{\"world\": 3}", "run.json"), DatasetError);
   EXPECT_THROW(playbackRequestFromJson("[1", "run.json"), DatasetError);
+  // "all": an unknown section or option, or a value of the wrong kind, names the field.
+  for (const auto& [text, field] :
+       std::vector<std::pair<std::string, std::string>>{{R"({"all": {"hsvv": {"g_a": 0.5}}})", "options.all.hsvv"},
+                                                        {R"({"all": {"hsv": {"gain": 0.5}}})", "hsv.gain"},
+                                                        {R"({"all": {"match": {"ratio": "high"}}})", "match.ratio"}}) {
+    try {
+      playbackRequestFromJson(text, "run.json");
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const DatasetError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+      EXPECT_EQ(e.file(), "run.json");
+    }
+  }
 }
 
 }  // namespace
