@@ -1,6 +1,6 @@
 # One target per core module. No Qt, no VTK here (tests/house checks it).
-add_subdirectory(util)
 add_subdirectory(geometry)
+add_subdirectory(util)
 add_subdirectory(jobs)
 add_subdirectory(dataset)
 add_subdirectory(sim)
@@ -10,3 +10,4 @@ add_subdirectory(features)
 add_subdirectory(pipeline)
 add_subdirectory(playback)
 add_subdirectory(eval)
+add_subdirectory(experiments)

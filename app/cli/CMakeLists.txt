@@ -21,7 +21,7 @@ hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
     playback_command.cpp
     simulate_command.cpp
     snapshot_lookup.cpp
-  DEPS hl_dataset hl_sim hl_features hl_homing hl_playback hl_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPS hl_dataset hl_sim hl_features hl_homing hl_playback hl_eval hl_experiments CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(hominglab-cli main.cpp)
 target_link_libraries(hominglab-cli PRIVATE hl_cli)

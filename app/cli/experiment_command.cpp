@@ -1,5 +1,5 @@
 // hominglab-cli experiment NAME [options] --out DIR: one of the papers' experiments from the
-// registry of core/eval (eval/experiments.h). Each experiment's options become --flags here;
+// registry of core/eval (experiments/experiments.h). Each experiment's options become --flags here;
 // the results (CSV, JSON, SVG) are computed first and written last, each file atomically, so
 // an interrupted run (Ctrl-C: exit 130) writes no results. Experiments made of trials keep a
 // journal of finished trials in the output folder: rerunning the same command resumes, and
@@ -10,9 +10,9 @@
 
 #include "commands.h"
 #include "dataset/native_format.h"
-#include "eval/experiments.h"
-#include "eval/journal.h"
+#include "experiments/experiments.h"
 #include "parse.h"
+#include "util/journal.h"
 
 namespace hl::cli {
 

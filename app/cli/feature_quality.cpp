@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "geometry/angles.h"
 #include "pipeline/correspondences.h"
 #include "pipeline/match_quality.h"
-#include "geometry/angles.h"
-#include "sim/random.h"
 #include "sim/render.h"
 #include "sim/views.h"
 #include "sim/world.h"
+#include "util/random.h"
 
 namespace hl::cli {
 

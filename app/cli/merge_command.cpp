@@ -15,8 +15,8 @@
 #include "dataset/image_io.h"
 #include "dataset/load.h"
 #include "dataset/native_format.h"
-#include "eval/experiments.h"
 #include "eval/field_report.h"
+#include "experiments/experiments.h"
 #include "parse.h"
 
 namespace hl::cli {

@@ -10,7 +10,7 @@
 namespace hl::cli {
 
 int runMethodTable(const std::vector<std::string>& args, Io io) {
-  CLI::App app{"every homing method: name, paper and section, options section, closed-loop motion"};
+  CLI::App app{"every homing method: name, paper and section, options section, playback motion"};
   bool markdown = false;
   app.add_flag("--markdown", markdown, "print docs/methods.md (the table in Markdown)");
   if (auto rc = parseArgs(app, args, io)) return *rc;

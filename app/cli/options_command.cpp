@@ -51,8 +51,8 @@ std::vector<Part> parts() {
                  sectionValues(matchOptionTable(), "match")});
   for (const std::string& s : sections(playbackOptionTable()))
     out.push_back({s,
-                   s == "playback" ? "The closed-loop runner (`PlaybackOptions`, core/playback/playback.h)."
-                                   : "Motion noise of closed-loop runs (`MotionNoise`, core/playback/robot.h).",
+                   s == "playback" ? "The playback runner (`PlaybackOptions`, core/playback/playback.h)."
+                                   : "Motion noise of playbacks (`MotionNoise`, core/playback/robot.h).",
                    sectionValues(playbackOptionTable(), s)});
   for (const std::string& s : presetSections())
     out.push_back({s, "Homing: options of " + methodsOf(s) + " (`HomingOptions`, core/homing/homing_options.h).",

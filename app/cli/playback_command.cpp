@@ -1,5 +1,5 @@
 // hominglab-cli playback (--world NAME | DATASET) --home POSE|ID --start POSE|ID --method NAME --out DIR:
-// one closed-loop homing run (core/playback), written as trajectory.csv, run.json and track.svg.
+// one playback (core/playback), written as trajectory.csv, run.json and track.svg.
 #include <memory>
 #include <ostream>
 
@@ -60,7 +60,7 @@ Pose datasetPose(const Dataset& ds, const std::string& text, const std::string& 
 
 int runPlayback(const std::vector<std::string>& args, Io io) {
   CLI::App app{
-      "One closed-loop homing run, step by step: observe, match against the home view, compute the homing\n"
+      "One playback, step by step: observe, match against the home view, compute the homing\n"
       "vector, move, repeat. In a synthetic world (--world) each view is rendered at the true pose, with\n"
       "odometry and motion noise and collisions against the scene; on a grid database (DATASET) the robot\n"
       "sees the image nearest to its simulated position. Writes trajectory.csv, run.json and track.svg\n"

@@ -30,7 +30,7 @@ QString helpHtml() {
       "</table><h2>Using the workbench</h2><p>Pick the home (Shift+click on the map, or Use as home) and the current "
       "snapshot (click); the matches appear in the centre, coloured by what the method in the results table did with "
       "them. Run &gt; Compute Vector Field draws the selected method's field for the home; Run &gt; Playback runs a "
-      "closed-loop homing.</p>");
+      "playback.</p>");
   return html;
 }
 

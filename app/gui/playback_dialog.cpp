@@ -52,7 +52,7 @@ PlaybackDialog::PlaybackDialog(std::shared_ptr<const Dataset> dataset, int home,
       start_heading_(spin(-180, 180, 20, "°")),
       start_roll_(spin(-30, 30, 0, "°")),
       start_pitch_(spin(-30, 30, 0, "°")) {
-  setWindowTitle(tr("Closed-Loop Playback"));
+  setWindowTitle(tr("Playback"));
   if (hasGrid(dataset_.get()))
     environment_->addItem(tr("Open dataset (%1)").arg(QString::fromStdString(dataset_->name)), QString());
   for (const auto& w : worldNames())

@@ -1,5 +1,5 @@
 #pragma once
-// Run > Playback: where a closed-loop homing runs (a synthetic world, or the open grid
+// Run > Playback: where a playbacks (a synthetic world, or the open grid
 // dataset), from which start pose to which home, and with which method. The other playback
 // options (steps, noise, seed, extractor) come from the options panel.
 //

@@ -7,7 +7,7 @@
 #include "homing/registry.h"
 #include "hominglab/version.h"
 #include "pipeline/compare_pair.h"
-#include "sim/random.h"
+#include "util/random.h"
 
 namespace hl::gui {
 

@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/statistics.h"
-#include "eval/svg.h"
 #include "geometry/angles.h"
 #include "hominglab/version.h"
 #include "util/csv.h"
 #include "util/errors.h"
 #include "util/number_format.h"
+#include "util/statistics.h"
+#include "util/svg.h"
 
 namespace hl {
 

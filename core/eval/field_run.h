@@ -16,9 +16,9 @@
 #include "dataset/dataset.h"
 #include "eval/field_report.h"
 #include "eval/grid_field.h"
-#include "eval/journal.h"
 #include "features/feature_cache.h"
 #include "jobs/progress.h"
+#include "util/journal.h"
 
 namespace hl {
 

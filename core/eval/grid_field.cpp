@@ -10,7 +10,6 @@
 #include <stdexcept>
 
 #include "eval/field_report.h"
-#include "eval/statistics.h"
 #include "geometry/angles.h"
 #include "homing/comparison.h"
 #include "homing/preset_fields.h"
@@ -18,6 +17,7 @@
 #include "jobs/parallel.h"
 #include "pipeline/compare_pair.h"
 #include "util/errors.h"
+#include "util/statistics.h"
 
 namespace hl {
 

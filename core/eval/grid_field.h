@@ -27,12 +27,12 @@
 #include <Eigen/Core>
 
 #include "dataset/dataset.h"
-#include "eval/journal.h"
 #include "features/feature_cache.h"
-#include "pipeline/pair_matching.h"
 #include "homing/homing_options.h"
 #include "homing/homing_vector.h"
 #include "jobs/progress.h"
+#include "pipeline/pair_matching.h"
+#include "util/journal.h"
 
 namespace hl {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "homing/statistics.h"
+#include "util/statistics.h"
 
 namespace hl {
 

@@ -10,10 +10,10 @@
 #include "eval/experiment_output.h"
 #include "eval/plots.h"
 #include "eval/result_json.h"
-#include "eval/svg.h"
 #include "geometry/angles.h"
 #include "util/csv.h"
 #include "util/number_format.h"
+#include "util/svg.h"
 
 namespace hl {
 

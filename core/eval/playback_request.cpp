@@ -11,12 +11,12 @@
 #include "homing/preset_fields.h"
 #include "pipeline/pair_matching.h"
 #include "playback/playback_option_table.h"
-#include "sim/random.h"
 #include "sim/world.h"
 #include "util/csv.h"
 #include "util/errors.h"
 #include "util/number_format.h"
 #include "util/option_json.h"
+#include "util/random.h"
 #include "util/yaml_util.h"
 
 namespace hl {

@@ -1,5 +1,5 @@
 #pragma once
-// One closed-loop playback run as a value: where (a synthetic world or a grid database),
+// One playback run as a value: where (a synthetic world or a grid database),
 // home and start, the view, the world's noise and rendering, and the runner's options; how
 // to set it up (environment and home observation), and its JSON (run.json's "options"), to
 // and from. `hominglab-cli playback` and the GUI's Playback dialog both fill one of these;

@@ -17,8 +17,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "eval/svg.h"
 #include "eval/vector_field.h"
+#include "util/svg.h"
 
 namespace hl {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/statistics.h"
 #include "geometry/pose.h"
+#include "util/statistics.h"
 
 namespace hl {
 

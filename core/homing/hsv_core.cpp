@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "geometry/angles.h"
-#include "homing/statistics.h"
+#include "util/statistics.h"
 
 namespace hl {
 

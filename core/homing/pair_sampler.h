@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "homing/rng.h"
+#include "util/random.h"
 
 namespace hl {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The method table: every homing method by name, with its paper, summary, options section,
-// how the closed loop drives it, and its factory. The CLI and GUI help, docs/methods.md
+// how playback drives it, and its factory. The CLI and GUI help, docs/methods.md
 // (`hominglab-cli methods --markdown`) and playback all read it; adding a method is one entry
 // here (CONTRIBUTING.md).
 //
@@ -18,7 +18,7 @@
 
 namespace hl {
 
-// How the closed loop (core/playback) turns a method's vector into motion.
+// How playback (core/playback) turns a method's vector into motion.
 enum class MotionKind {
   StereoStep,   // turn by the heading, drive the estimated distance, stop rule (Fang & Lyons Algorithm 1)
   StereoSonar,  // the same in short sonar-checked steps along a free valley (Algorithm 2)

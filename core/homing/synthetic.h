@@ -22,7 +22,7 @@
 #include "dataset/view_spec.h"
 #include "geometry/pose.h"
 #include "homing/homing_input.h"
-#include "homing/rng.h"
+#include "util/random.h"
 
 namespace hl {
 

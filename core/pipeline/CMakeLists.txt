@@ -1,6 +1,6 @@
 # From two snapshots to homing vectors: load the views, extract and match (core/features),
 # turn kept matches into correspondences and homing input (core/homing), run the methods.
-# The CLI, the GUI, the field and the closed loop all go through here.
+# The CLI, the GUI, the field and playback all go through here.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 hominglab_add_library(hl_pipeline
   SOURCES

@@ -1,4 +1,4 @@
-# Closed-loop homing runs: environments (synthetic worlds, grid databases) and the runner
+# Playback runs: environments (synthetic worlds, grid databases) and the runner
 # that drives every method family step by step. Above hl_homing (which needs hl_nav's sonar
 # histogram), so it cannot live in core/nav; its outputs and plots are in core/eval.
 hominglab_add_library(hl_playback

@@ -1,5 +1,5 @@
 #pragma once
-// Where a closed-loop homing run happens: what the robot sees and senses at a true pose, and
+// Where a playback happens: what the robot sees and senses at a true pose, and
 // how far a commanded straight move gets before it hits something.
 //
 //   hl::WorldEnvironment lab(hl::makeWorld("lab", 1), hl::simStripSpec(160, 120), {});
@@ -31,10 +31,10 @@
 #include "dataset/view.h"
 #include "geometry/pose.h"
 #include "playback/collision.h"
-#include "sim/random.h"
 #include "sim/render.h"
 #include "sim/sensors.h"
 #include "sim/world.h"
+#include "util/random.h"
 
 namespace hl {
 

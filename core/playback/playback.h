@@ -1,5 +1,5 @@
 #pragma once
-// Closed-loop homing (Fang & Lyons 2018 Algorithms 1 and 2, Goedemé et al. 2005 section V, docs/evaluation.md):
+// Playback (Fang & Lyons 2018 Algorithms 1 and 2, Goedemé et al. 2005 section V, docs/evaluation.md):
 // observe, match against the home view, compute a homing vector, move, repeat, with the
 // true pose, the odometry estimate and every step's result logged.
 //
@@ -89,11 +89,11 @@
 #include <vector>
 
 #include "features/feature_cache.h"
-#include "pipeline/pair_matching.h"
 #include "geometry/pose.h"
 #include "homing/homing_options.h"
 #include "homing/homing_vector.h"
 #include "jobs/progress.h"
+#include "pipeline/pair_matching.h"
 #include "playback/environment.h"
 #include "playback/robot.h"  // MotionNoise
 

@@ -1,5 +1,5 @@
 #pragma once
-// The option table of the closed-loop runner's own fields (PlaybackOptions: sections
+// The option table of the playback runner's own fields (PlaybackOptions: sections
 // "playback" and "motion"); the method's options (presetFields) and the features
 // (extractorOptionTable, matchOptionTable) have their own. CLI flags of `playback`, the GUI's
 // Playback form and docs/options.md come from these rows.

@@ -19,7 +19,7 @@
 
 #include "geometry/pose.h"
 #include "playback/environment.h"
-#include "sim/random.h"
+#include "util/random.h"
 
 namespace hl {
 

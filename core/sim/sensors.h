@@ -12,8 +12,8 @@
 #include "dataset/dataset.h"
 #include "dataset/snapshot.h"
 #include "geometry/pose.h"
-#include "sim/random.h"
 #include "sim/world.h"
+#include "util/random.h"
 
 namespace hl {
 

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dataset/native_format.h"
-#include "sim/random.h"
+#include "util/random.h"
 
 namespace hl {
 

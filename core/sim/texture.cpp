@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "sim/random.h"
+#include "util/random.h"
 
 namespace hl {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "sim/random.h"
+#include "util/random.h"
 
 namespace hl {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "geometry/angles.h"
-#include "sim/random.h"
 #include "sim/world.h"
+#include "util/random.h"
 
 namespace hl {
 

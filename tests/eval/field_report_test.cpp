@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/errors.h"
 #include "eval/field_report.h"
-#include "eval/statistics.h"
 #include "geometry/angles.h"
+#include "util/errors.h"
+#include "util/statistics.h"
 
 namespace hl {
 namespace {

@@ -11,14 +11,14 @@
 #include <map>
 #include <set>
 
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "eval/field_report.h"
 #include "eval/grid_field.h"
-#include "eval/journal.h"
-#include "eval/statistics.h"
 #include "geometry/angles.h"
 #include "testing.h"
+#include "util/errors.h"
+#include "util/journal.h"
+#include "util/statistics.h"
 
 namespace hl {
 namespace {

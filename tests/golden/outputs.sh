@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Writes the outputs a refactor must not change into OUT: the bundled samples' field tables and
-# JSON for every method, `home` on a sample pair, a closed-loop run, and small runs of each paper
+# JSON for every method, `home` on a sample pair, a playback, and small runs of each paper
 # experiment. Timings are zeroed or dropped, so two builds of the same behaviour give
 # byte-identical folders:
 #   tests/golden/outputs.sh build-old/app/cli/hominglab-cli /tmp/old

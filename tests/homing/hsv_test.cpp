@@ -7,8 +7,8 @@
 #include "homing/hsv.h"
 #include "homing/hsv_core.h"
 #include "homing/registry.h"
-#include "homing/statistics.h"
 #include "homing_test_util.h"
+#include "util/statistics.h"
 
 namespace hl {
 namespace {

@@ -69,7 +69,7 @@ TEST(Rhsv, LevelTiltModelRecoversA20DegreeRolledHomeWhereHsvDoesNot) {
     hsv_bias += test::angleErrorDeg(*h.heading_change, *ref.heading_change) / n;
     rhsv_bias += test::angleErrorDeg(*r.heading_change, *ref.heading_change) / n;
   }
-  // Closed loop with tight tolerances from starts where HSV converges (home ahead or behind).
+  // Playback with tight tolerances from starts where HSV converges (home ahead or behind).
   double err[3] = {0, 0, 0}, herr[3] = {0, 0, 0};
   const Pose starts[] = {pose(-2, 0, 25), pose(1.8, 0, -40), pose(-1.2, 0, 50), pose(1.0, 0, 10)};
   const HsvMethod hsv_t(tight());
@@ -87,7 +87,7 @@ TEST(Rhsv, LevelTiltModelRecoversA20DegreeRolledHomeWhereHsvDoesNot) {
   std::printf("[ measured ] 20 deg rolled home, heading-change bias vs level home: HSV %.2f deg, RHSV %.2g deg\n",
               hsv_bias, rhsv_bias);
   std::printf(
-      "[ measured ] closed loop (tight tolerances), mean final error: HSV level %.3f m %.2f deg, "
+      "[ measured ] playback (tight tolerances), mean final error: HSV level %.3f m %.2f deg, "
       "HSV rolled %.3f m %.2f deg, RHSV rolled %.3f m %.2f deg\n",
       err[0], herr[0], err[1], herr[1], err[2], herr[2]);
   EXPECT_GT(hsv_bias, 1.0);

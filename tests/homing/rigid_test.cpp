@@ -7,8 +7,8 @@
 
 #include "homing/rigid.h"
 #include "homing/rigid_fit.h"
-#include "homing/statistics.h"
 #include "homing_test_util.h"
+#include "util/statistics.h"
 
 namespace hl {
 namespace {

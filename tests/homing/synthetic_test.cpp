@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "homing/rng.h"
 #include "homing/synthetic.h"
 #include "homing_test_util.h"
+#include "util/random.h"
 
 namespace hl {
 namespace {

@@ -83,7 +83,7 @@ TEST(MethodTable, EveryEntryIsCitedHasAnOptionsSectionAndAMotion) {
     EXPECT_TRUE(sections.count(m.options)) << m.name << ": no preset section '" << m.options << "'";
     EXPECT_EQ(&methodInfo(m.name), &m);
   }
-  // The closed loop drives each family as its paper does (core/playback/playback.h).
+  // Playback drives each family as its paper does (core/playback/playback.h).
   EXPECT_EQ(methodInfo("hsv").motion, MotionKind::StereoStep);
   EXPECT_EQ(methodInfo("rhsv").motion, MotionKind::StereoSonar);
   EXPECT_EQ(methodInfo("rigid").motion, MotionKind::Metric);

@@ -1,17 +1,17 @@
-// Environments of closed-loop runs: disc collisions against boxes, cylinders and vertical
+// Environments of playbacks: disc collisions against boxes, cylinders and vertical
 // rectangles, moves that stop short, rendered observations, and the nearest image of a grid
 // database.
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
 
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "playback/collision.h"
 #include "playback/environment.h"
 #include "playback/robot.h"
 #include "sim/views.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

@@ -1,4 +1,4 @@
-// Closed-loop runs: HSV converging in the lab, RHSV's sonar avoiding a barrier HSV hits, a
+// Playbacks: HSV converging in the lab, RHSV's sonar avoiding a barrier HSV hits, a
 // compass method on the bundled grid database, the tracked structure-based method, blocking,
 // failure, reproducibility and cancellation.
 #include <gtest/gtest.h>

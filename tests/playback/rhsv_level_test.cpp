@@ -1,5 +1,5 @@
 // Fang & Lyons section 4.1: "in level terrain with no obstacles, HSV and RHSV are the same
-// algorithm". Closed loop in the open lab from starts all round home (ahead, behind, beside,
+// algorithm". Playback in the open lab from starts all round home (ahead, behind, beside,
 // headings up to nearly 180 degrees off home's): RHSV must end no farther from home than HSV (plus a small margin), and
 // it must not turn round at every step when home is behind it.
 #include <gtest/gtest.h>

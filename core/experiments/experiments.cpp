@@ -1,0 +1,83 @@
+#include "experiments/experiments.h"
+
+#include <stdexcept>
+
+#include "experiments/bearing_only/bearing_only_fields_experiment.h"
+#include "experiments/omni_structure/omni_structure_experiment.h"
+#include "experiments/playback/rhsv_experiments.h"
+#include "util/csv.h"
+
+namespace hl {
+
+const std::vector<Experiment>& experiments() {
+  static const std::vector<Experiment> kAll = {bearingOnlyFieldsExperiment(), rhsvTiltExperiment(),
+                                               rhsvClutterExperiment(), omniStructureExperiment()};
+  return kAll;
+}
+
+const Experiment* findExperiment(const std::string& name) {
+  for (const auto& e : experiments())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string experimentNames() {
+  std::string s;
+  for (const auto& e : experiments()) s += (s.empty() ? "" : ", ") + e.name;
+  return s;
+}
+
+ExperimentArgs defaultArgs(const Experiment& e) {
+  ExperimentArgs a;
+  for (const auto& o : e.options) a.values[o.name] = o.flag ? "false" : o.default_value;
+  return a;
+}
+
+std::string ExperimentArgs::text(const std::string& name) const {
+  const auto it = values.find(name);
+  if (it == values.end()) throw std::invalid_argument("--" + name + ": option not set");
+  return it->second;
+}
+
+long long ExperimentArgs::integer(const std::string& name, long long min, long long max) const {
+  const std::string t = text(name);
+  const auto v = parseInteger(t);
+  if (!v) throw std::invalid_argument("--" + name + ": '" + t + "' is not an integer");
+  if (*v < min || *v > max)
+    throw std::invalid_argument("--" + name + ": " + t + " is outside [" + std::to_string(min) + ", " +
+                                std::to_string(max) + "]");
+  return *v;
+}
+
+double ExperimentArgs::number(const std::string& name, double min, double max) const {
+  const std::string t = text(name);
+  const auto v = parseNumber(t);
+  if (!v) throw std::invalid_argument("--" + name + ": '" + t + "' is not a number");
+  if (*v < min || *v > max) throw std::invalid_argument("--" + name + ": " + t + " is out of range");
+  return *v;
+}
+
+bool ExperimentArgs::flag(const std::string& name) const {
+  const std::string t = text(name);
+  if (t == "true") return true;
+  if (t == "false") return false;
+  throw std::invalid_argument("--" + name + ": '" + t + "' is not true or false");
+}
+
+std::vector<std::string> ExperimentArgs::list(const std::string& name) const {
+  const std::string t = text(name);
+  std::vector<std::string> out;
+  if (trim(t).empty()) return out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = t.find(',', start);
+    const std::string item = trim(t.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (item.empty()) throw std::invalid_argument("--" + name + ": empty item in '" + t + "'");
+    out.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace hl
