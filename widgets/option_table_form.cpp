@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <stdexcept>
 
 namespace hl {
 
@@ -61,6 +62,8 @@ FormField optionFormField(const OptionSpec& f, double default_value) {
       out.kind = FormFieldKind::Choice;
       out.choices = f.choices;
       break;
+    case OptionKind::Text:  // only experiment, load and simulation tables have them; no form shows those
+      throw std::logic_error(f.name() + ": a text option has no form editor");
   }
   return out;
 }

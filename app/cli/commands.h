@@ -12,6 +12,7 @@
 
 #include "dataset/import_options.h"
 #include "jobs/progress.h"
+#include "option_flags.h"
 
 namespace CLI {
 class App;
@@ -51,12 +52,11 @@ int runPlayback(const std::vector<std::string>& args, Io io);
 int runMerge(const std::vector<std::string>& args, Io io);
 
 // The options of commands that open a dataset (--format, --spacing, ...), bound to one struct.
+// The load option table's flags (--format, --spacing, ...: dataset/load_option_table.h).
 struct LoadFlags {
-  std::string format = "auto";
-  std::optional<double> spacing, depth_scale, baseline;
-  double max_gap = 0.02;
-  std::string intrinsics, imu_axes;
-  LoadOptions options() const;  // throws CLI::ValidationError for a malformed --intrinsics
+  mutable LoadOptions target;
+  OptionFlags flags;
+  LoadOptions options() const;  // after parsing; throws std::invalid_argument naming a bad flag
 };
 void addLoadOptions(CLI::App& app, LoadFlags& flags);
 

@@ -3,38 +3,22 @@
 #include <ostream>
 
 #include "commands.h"
-#include "util/errors.h"
 #include "dataset/import_convert.h"
 #include "dataset/load.h"
+#include "dataset/load_option_table.h"
 #include "parse.h"
+#include "util/errors.h"
 
 namespace hl::cli {
 
 void addLoadOptions(CLI::App& app, LoadFlags& f) {
-  std::string formats;
-  for (const auto& n : datasetFormats()) formats += (formats.empty() ? "" : ", ") + n;
-  app.add_option("--format", f.format, "force a format instead of detecting it: " + formats)->capture_default_str();
-  app.add_option("--spacing", f.spacing, "bielefeld: grid cell spacing in m (else grid.yaml)");
-  app.add_option("--intrinsics", f.intrinsics, "rgbd-poses, tum-rgbd, stereo-pair, euroc: FX,FY,CX,CY in px");
-  app.add_option("--depth-scale", f.depth_scale, "rgbd-poses, tum-rgbd: metres per depth unit");
-  app.add_option("--baseline", f.baseline, "stereo-pair: baseline in m");
-  app.add_option("--max-gap", f.max_gap, "tum-rgbd, euroc: largest time gap when pairing, s")->capture_default_str();
-  app.add_option("--imu-axes", f.imu_axes, "tum-rgbd, euroc: sensor axes giving robot x,y,z, e.g. z,-x,-y");
+  f.flags.mention_set = false;  // the commands' --set is for homing and feature options
+  f.flags.add(app, loadOptionTable(), f.target);
 }
 
 LoadOptions LoadFlags::options() const {
-  LoadOptions o;
-  o.format = format;
-  o.spacing_m = spacing;
-  o.depth_scale_m = depth_scale;
-  o.baseline_m = baseline;
-  o.max_time_gap_s = max_gap;
-  o.imu_axes = imu_axes;
-  if (!intrinsics.empty()) {
-    const auto v = parseNumbers(intrinsics, "--intrinsics", 4, 4);
-    o.intrinsics = LoadIntrinsics{v[0], v[1], v[2], v[3]};
-  }
-  return o;
+  flags.apply();
+  return target;
 }
 
 int runConvert(const std::vector<std::string>& args, Io io) {

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "dataset/native_format.h"
+#include "experiments/experiment_options.h"
 #include "experiments/experiments.h"
 #include "parse.h"
 #include "util/journal.h"
@@ -49,13 +50,20 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
   bool quiet = false;
   std::deque<std::string> values;  // stable addresses for CLI11's bindings
   std::deque<bool> flags;
-  for (const auto& o : e->options) {
-    if (o.flag) {
+  for (const auto& [spec, value] : e->options) {
+    const std::string help = experimentOptionHelp(*spec);
+    if (spec->kind == OptionKind::Flag) {
       flags.push_back(false);
-      app.add_flag("--" + o.name, flags.back(), o.help);
+      app.add_flag("--" + spec->key, flags.back(), help);
     } else {
-      values.push_back(o.default_value);
-      app.add_option("--" + o.name, values.back(), o.help)->capture_default_str();
+      values.push_back(formatOptionValue(*spec, value));
+      const OptionKind k = spec->kind;
+      app.add_option("--" + spec->key, values.back(), help)
+          ->capture_default_str()
+          ->type_name(k == OptionKind::Integer  ? "INT"
+                      : k == OptionKind::Choice ? "NAME"
+                      : k == OptionKind::Text   ? "TEXT"
+                                                : "NUMBER");
     }
   }
   app.add_option("--out,-o", out_dir, "output folder (created if needed)")->required();
@@ -79,7 +87,8 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
     ExperimentArgs a;
     a.threads = threads;
     size_t vi = 0, fi = 0;
-    for (const auto& o : e->options) a.values[o.name] = o.flag ? (flags[fi++] ? "true" : "false") : values[vi++];
+    for (const auto& [spec, value] : e->options)
+      a.values[spec->key] = spec->kind == OptionKind::Flag ? (flags[fi++] ? "true" : "false") : values[vi++];
     const JobContext ctx(io.cancel, percentProgress(name, io.err, quiet));
     if (!e->byUnits()) {
       const ExperimentOutput out = runExperiment(*e, a, nullptr, ctx);

@@ -18,11 +18,11 @@ std::string validate(const OptionSpec& f, const std::string& text) {
   }
 }
 
-std::string helpText(const OptionSpec& f) {
+std::string helpText(const OptionSpec& f, bool mention_set) {
   std::string h = f.help;
   if (const std::string u = f.displayUnit(); !u.empty() && f.kind != OptionKind::Choice) h += " [" + u + "]";
   if (f.kind == OptionKind::Choice) h += " (" + joinNames(f.choices) + ")";
-  return h + "; --set " + f.name();
+  return mention_set ? h + "; --set " + f.name() : h;
 }
 
 }  // namespace
@@ -36,14 +36,15 @@ void OptionFlags::bind(CLI::App& app, const OptionSpec& spec, const std::string&
   if (spec.kind == OptionKind::Flag) {
     app.add_flag_function(
         spec.flag, [&slot](std::int64_t n) { slot = n > 0 ? "true" : "false"; },
-        helpText(spec) + " (default " + default_text + ")");
+        helpText(spec, mention_set) + " (default " + default_text + ")");
     return;
   }
   app.add_option_function<std::string>(
-         spec.flag, [&slot](const std::string& s) { slot = s; }, helpText(spec))
+         spec.flag, [&slot](const std::string& s) { slot = s; }, helpText(spec, mention_set))
       ->default_str(default_text)
       ->type_name(spec.kind == OptionKind::Integer  ? "INT"
                   : spec.kind == OptionKind::Choice ? "NAME"
+                  : spec.kind == OptionKind::Text   ? "TEXT"
                                                     : "FLOAT")
       ->check(CLI::Validator([&spec](std::string& s) { return validate(spec, s); }, "", ""));
 }

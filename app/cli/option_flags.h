@@ -44,6 +44,9 @@ class OptionFlags {
   }
   // --set SECTION.KEY=VALUE, repeatable, over every field added.
   void addSet(CLI::App& app);
+  // Whether the flags' help names their --set form (false where the command has no --set
+  // for these fields, e.g. the load flags).
+  bool mention_set = true;
   // Sets what the command line gave: dedicated flags first, then --set in command-line order.
   void apply() const;
   // Whether a field was given on the command line, by flag or --set.

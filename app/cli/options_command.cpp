@@ -4,6 +4,8 @@
 #include <ostream>
 
 #include "commands.h"
+#include "dataset/load_option_table.h"
+#include "experiments/experiments.h"
 #include "features/feature_option_tables.h"
 #include "homing/preset_fields.h"
 #include "homing/registry.h"
@@ -57,6 +59,15 @@ std::vector<Part> parts() {
   for (const std::string& s : presetSections())
     out.push_back({s, "Homing: options of " + methodsOf(s) + " (`HomingOptions`, core/homing/homing_options.h).",
                    sectionValues(presetFields(), s)});
+  out.push_back({"load",
+                 "Opening a dataset (`LoadOptions`, core/dataset/import_options.h): the flags of every command that "
+                 "reads one. An empty text leaves the value to the dataset's side files.",
+                 optionValues(loadOptionTable(), LoadOptions{})});
+  for (const Experiment& e : experiments())
+    out.push_back({e.name,
+                   "Experiment `" + e.name + "`: " + e.summary + ". Set as `hominglab-cli experiment " + e.name +
+                       " --KEY VALUE`; the values go into the outputs' JSON.",
+                   e.options});
   return out;
 }
 
@@ -72,7 +83,8 @@ std::string optionsReferenceMarkdown() {
       "  dedicated flag shown in brackets;\n"
       "- in the workbench's Options dock, one form per section (a field that does not apply to the\n"
       "  current choice, such as SIFT's with ORB selected, is hidden);\n"
-      "- in JSON as `{\"SECTION\": {\"KEY\": VALUE}}`.\n\n"
+      "- in JSON as `{\"SECTION\": {\"KEY\": VALUE}}`;\n"
+      "- for an experiment (its section is its name), as `--KEY VALUE` of `hominglab-cli experiment NAME`.\n\n"
       "Keys ending in `_deg` are degrees, `_m` metres. \"Range\" is what a file, flag or form may give;\n"
       "each options struct's `check()` also enforces strict bounds and rules between fields. \"Source\"\n"
       "says where the default comes from (docs/PAPERS.md has the full citations; HomingLab: ours).\n";

@@ -124,7 +124,7 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
     if (world_name.empty() && ds_path.empty()) throw CLI::ValidationError("--world or DATASET (--dataset) is required");
     std::shared_ptr<const Dataset> ds;
     if (!world_name.empty()) {
-      if (!load.format.empty() && load.format != "auto")
+      if (const LoadOptions lo = load.options(); !lo.format.empty() && lo.format != "auto")
         throw CLI::ValidationError("--format", "applies to datasets only");
       r.world = world_name;
       r.world_seed = world_seed;

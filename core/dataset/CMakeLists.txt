@@ -21,6 +21,7 @@ hominglab_add_library(hl_dataset
     import_text.cpp
     import_tum.cpp
     load.cpp
+    load_option_table.cpp
     native_csv.cpp
     native_reader.cpp
     native_writer.cpp

@@ -15,4 +15,5 @@ hominglab_add_library(hl_experiments
     playback/playback_report.cpp
     playback/playback_trials.cpp
     playback/rhsv_experiments.cpp
+    playback/rhsv_option_tables.cpp
   DEPS hl_eval hl_playback hl_features hl_homing hl_sim hl_dataset hl_geometry hl_jobs hl_util Eigen3::Eigen)

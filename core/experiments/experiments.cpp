@@ -1,4 +1,5 @@
 #include "experiments/experiments.h"
+#include "experiments/experiment_options.h"
 
 #include <stdexcept>
 
@@ -29,7 +30,7 @@ std::string experimentNames() {
 
 ExperimentArgs defaultArgs(const Experiment& e) {
   ExperimentArgs a;
-  for (const auto& o : e.options) a.values[o.name] = o.flag ? "false" : o.default_value;
+  for (const auto& [spec, value] : e.options) a.values[spec->key] = formatOptionValue(*spec, value);
   return a;
 }
 
@@ -64,20 +65,43 @@ bool ExperimentArgs::flag(const std::string& name) const {
   throw std::invalid_argument("--" + name + ": '" + t + "' is not true or false");
 }
 
-std::vector<std::string> ExperimentArgs::list(const std::string& name) const {
-  const std::string t = text(name);
+std::vector<std::string> parseItemList(const std::string& t) {
   std::vector<std::string> out;
   if (trim(t).empty()) return out;
   size_t start = 0;
   while (true) {
     const size_t comma = t.find(',', start);
     const std::string item = trim(t.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (item.empty()) throw std::invalid_argument("--" + name + ": empty item in '" + t + "'");
+    if (item.empty()) throw std::invalid_argument("empty item in '" + t + "'");
     out.push_back(item);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   return out;
+}
+
+std::string joinItemList(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& x : items) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+std::vector<std::string> ExperimentArgs::list(const std::string& name) const {
+  try {
+    return parseItemList(text(name));
+  } catch (const std::invalid_argument& e) {
+    if (values.count(name) == 0) throw;
+    throw std::invalid_argument("--" + name + ": " + e.what());
+  }
+}
+
+std::string experimentOptionHelp(const OptionSpec& f) {
+  const std::string u = f.kind == OptionKind::Degrees ? "deg" : f.displayUnit();
+  std::string h = u.empty() ? f.help : u + ", " + f.help;
+  if (f.kind == OptionKind::Choice && f.help.find(f.choices.front()) == std::string::npos)
+    h += " (" + joinNames(f.choices) + ")";
+  if (!f.source.empty()) h += " [" + f.source + "]";
+  return h;
 }
 
 }  // namespace hl

@@ -1,16 +1,18 @@
 #pragma once
 // The papers' experiments by name (docs/evaluation.md "The papers' experiments"), for
-// `hominglab-cli experiment NAME` and any other front end. Each experiment declares its
-// options (the CLI turns them into --flags), reads them from ExperimentArgs, runs under a
-// JobContext (cancellable, with progress) and returns its files and a summary.
+// `hominglab-cli experiment NAME` and any other front end. Each experiment describes its
+// options by an option table (experiment_options.h; the CLI turns them into --flags and
+// docs/options.md lists them), reads them from ExperimentArgs, runs under a JobContext
+// (cancellable, with progress) and returns its files and a summary.
 //
 //   const hl::Experiment* e = hl::findExperiment("bon-fields");      // nullptr if unknown
 //   hl::ExperimentArgs a = hl::defaultArgs(*e);  a.values["trials"] = "40";
 //   hl::ExperimentOutput out = e->run(a, ctx);                       // throws hl::Cancelled
 //   hl::writeExperimentOutput("results", out);
 //
-// Adding one: write `Experiment myExperiment()` in its own file of core/eval (see
-// bearing_only_fields_experiment.h) and append it to the list in experiments.cpp.
+// Adding one: write `Experiment myExperiment()` and its option table in its family's folder of
+// core/experiments (see bearing_only/bearing_only_fields_experiment.cpp) and append it to the
+// list in experiments.cpp.
 //
 // Experiments made of independent trials declare them as units instead of a `run`: then a
 // run can be resumed after a kill (finished units are journalled), split over machines
@@ -28,15 +30,9 @@
 
 #include "eval/experiment_output.h"
 #include "jobs/progress.h"
+#include "util/option_table.h"
 
 namespace hl {
-
-struct ExperimentOption {
-  std::string name;           // without dashes, e.g. "trials" (the CLI's --trials)
-  std::string default_value;  // as text; for a flag "false"
-  std::string help;           // one line
-  bool flag = false;          // a switch without a value ("true" when given)
-};
 
 // One run's option values as text, converted (and checked) on access. Errors name the option.
 struct ExperimentArgs {
@@ -54,7 +50,9 @@ struct ExperimentArgs {
 struct Experiment {
   std::string name;     // e.g. "bon-fields"
   std::string summary;  // one line: what it reproduces
-  std::vector<ExperimentOption> options;
+  // Every option's table row (section = the experiment's name, key = the CLI's flag without
+  // dashes, e.g. "trials") with its default. A Flag row is a switch without a value.
+  OptionValues options;
   std::function<ExperimentOutput(const ExperimentArgs&, const JobContext&)> run;  // whole runs
 
   // Unit-based experiments (all three set, `run` left empty). run_unit must be deterministic
@@ -67,6 +65,11 @@ struct Experiment {
   std::function<ExperimentOutput(const ExperimentArgs&, const std::vector<std::string>& rows)> report;
   bool byUnits() const { return static_cast<bool>(units); }
 };
+
+// "a, b,c" -> {"a", "b", "c"} (spaces trimmed; an empty text gives none); throws
+// std::invalid_argument for an empty item. joinItemList writes "a,b,c".
+std::vector<std::string> parseItemList(const std::string& text);
+std::string joinItemList(const std::vector<std::string>& items);
 
 const std::vector<Experiment>& experiments();
 const Experiment* findExperiment(const std::string& name);

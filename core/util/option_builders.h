@@ -10,6 +10,7 @@
 //   b.integer("seed", HL_OPTION(o.seed), {}, 0, INT_MAX).applies = [](const auto& o) { ... };
 
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -46,16 +47,22 @@ class OptionTableBuilder {
   }
   // A double member in metres (key ends in _m).
   template <class Ref>
-  OptionField<T>& metres(const std::string& key, Ref ref, OptionDoc doc = {}, double lo = 0.0) {
+  OptionField<T>& metres(const std::string& key, Ref ref, OptionDoc doc = {}, double lo = 0.0,
+                         double hi = std::numeric_limits<double>::infinity()) {
     OptionField<T>& f = add(key, OptionKind::Metres, std::move(doc));
     f.lo = lo;
+    f.hi = hi;
     bindReal(f, ref);
     return f;
   }
   // A double member in radians, written in degrees (key ends in _deg).
   template <class Ref>
-  OptionField<T>& degrees(const std::string& key, Ref ref, OptionDoc doc = {}) {
+  OptionField<T>& degrees(const std::string& key, Ref ref, OptionDoc doc = {},
+                          double lo_deg = -std::numeric_limits<double>::infinity(),
+                          double hi_deg = std::numeric_limits<double>::infinity()) {
     OptionField<T>& f = add(key, OptionKind::Degrees, std::move(doc));
+    f.lo = lo_deg;  // a Degrees field's range is in degrees, as its text
+    f.hi = hi_deg;
     bindReal(f, ref);
     return f;
   }
@@ -84,6 +91,17 @@ class OptionTableBuilder {
     };
     return f;
   }
+  // A Flag stored in another form (e.g. inverted): `get` returns it, `put` stores it.
+  template <class Get, class Put>
+  OptionField<T>& flagAs(const std::string& key, Get get, Put put, OptionDoc doc = {}) {
+    OptionField<T>& f = add(key, OptionKind::Flag, std::move(doc));
+    f.get = [get](const T& o) -> OptionValue { return static_cast<bool>(get(o)); };
+    f.set = [put, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      put(o, std::get<bool>(v));
+    };
+    return f;
+  }
   // A std::string member holding one of `choices`.
   template <class Ref>
   OptionField<T>& choice(const std::string& key, Ref ref, std::vector<std::string> choices, OptionDoc doc = {}) {
@@ -93,6 +111,33 @@ class OptionTableBuilder {
     f.set = [ref, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
       checkOptionValue(spec, v);
       ref(o) = std::get<std::string>(v);
+    };
+    return f;
+  }
+  // A std::string member holding any text (Text).
+  template <class Ref>
+  OptionField<T>& text(const std::string& key, Ref ref, OptionDoc doc = {}) {
+    OptionField<T>& f = add(key, OptionKind::Text, std::move(doc));
+    f.get = [ref](const T& o) -> OptionValue { return std::string(ref(o)); };
+    f.set = [ref, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      ref(o) = std::get<std::string>(v);
+    };
+    return f;
+  }
+  // A Text field stored in another form (a list, a size): `format` gives its text, `parse`
+  // stores a text or throws std::invalid_argument saying what is wrong.
+  template <class Format, class Parse>
+  OptionField<T>& textAs(const std::string& key, Format format, Parse parse, OptionDoc doc = {}) {
+    OptionField<T>& f = add(key, OptionKind::Text, std::move(doc));
+    f.get = [format](const T& o) -> OptionValue { return std::string(format(o)); };
+    f.set = [parse, spec = static_cast<const OptionSpec&>(f)](T& o, const OptionValue& v) {
+      checkOptionValue(spec, v);
+      try {
+        parse(o, std::get<std::string>(v));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(spec.name() + ": " + e.what());
+      }
     };
     return f;
   }

@@ -66,6 +66,7 @@ std::string toString(OptionKind k) {
     case OptionKind::Integer: return "integer";
     case OptionKind::Flag: return "flag";
     case OptionKind::Choice: return "choice";
+    case OptionKind::Text: return "text";
   }
   return "?";
 }
@@ -114,6 +115,7 @@ OptionValue parseOptionValue(const OptionSpec& f, const std::string& text, const
         if (c == text) return text;
       return fail("expected one of " + joinNames(f.choices) + ", got '" + text + "'");
     }
+    case OptionKind::Text: return text;
   }
   return v;
 }
@@ -137,7 +139,7 @@ void checkOptionValue(const OptionSpec& f, const OptionValue& v) {
     throw std::invalid_argument(n + ": must be between " + std::to_string(f.min) + " and " + std::to_string(f.max));
   if (const double* d = std::get_if<double>(&v); d && f.kind != OptionKind::Degrees && (*d < f.lo || *d > f.hi))
     throw std::invalid_argument(n + ": must be in " + rangeText(f));
-  if (const std::string* s = std::get_if<std::string>(&v)) {
+  if (const std::string* s = std::get_if<std::string>(&v); s && f.kind == OptionKind::Choice) {
     for (const auto& c : f.choices)
       if (c == *s) return;
     throw std::invalid_argument(n + ": unknown choice '" + *s + "'");

@@ -24,11 +24,12 @@
 
 namespace hl {
 
-enum class OptionKind { Number, Degrees, Metres, Integer, Flag, Choice };
-std::string toString(OptionKind k);  // "number", "degrees", "metres", "integer", "flag", "choice"
+// Text: any string the field's own setter accepts (a list "a,b", a size "160x120", a path).
+enum class OptionKind { Number, Degrees, Metres, Integer, Flag, Choice, Text };
+std::string toString(OptionKind k);  // "number", "degrees", "metres", "integer", "flag", "choice", "text"
 
 // double for Number, Degrees (radians) and Metres, long long for Integer, bool for Flag, the
-// choice's name for Choice.
+// choice's name for Choice, the text for Text.
 using OptionValue = std::variant<double, long long, bool, std::string>;
 
 // What a field is, independent of the struct it lives in.

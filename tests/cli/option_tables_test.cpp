@@ -4,12 +4,18 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "dataset/load_option_table.h"
+#include "experiments/bearing_only/bearing_only_fields_experiment.h"
+#include "experiments/experiments.h"
+#include "experiments/omni_structure/omni_structure_experiment.h"
+#include "experiments/playback/rhsv_experiments.h"
 #include "features/feature_option_tables.h"
 #include "geometry/angles.h"
 #include "homing/preset.h"
@@ -17,6 +23,7 @@
 #include "homing/registry.h"
 #include "option_flags.h"
 #include "playback/playback_option_table.h"
+#include "util/errors.h"
 #include "util/option_json.h"
 #include "util/option_yaml.h"
 
@@ -91,9 +98,10 @@ TEST(OptionTables, EveryStructFieldHasARow) {
   EXPECT_EQ(rowsIn(h, "rigid"), 4 + 3 + 3);
 }
 
-// Every row's value changed from the default, each to a different in-range value.
+// Every row's value changed from the default, each to a different in-range value; a Text
+// field takes its value from `texts` (a test fails for one not listed there).
 template <class T>
-T perturbed(const OptionTable<T>& t) {
+T perturbed(const OptionTable<T>& t, const std::map<std::string, std::string>& texts = {}) {
   T o;
   int k = 0;
   for (const auto& f : t) {
@@ -119,6 +127,15 @@ T perturbed(const OptionTable<T>& t) {
         const auto& c = f.choices;
         const auto at = std::find(c.begin(), c.end(), std::get<std::string>(v));
         f.set(o, c[(static_cast<size_t>(at - c.begin()) + 1) % c.size()]);
+        break;
+      }
+      case OptionKind::Text: {
+        const auto it = texts.find(f.name());
+        if (it == texts.end()) {
+          ADD_FAILURE() << f.name() << ": no other text given for this field";
+          break;
+        }
+        f.set(o, it->second);
         break;
       }
     }
@@ -160,8 +177,8 @@ std::vector<std::string> commandLine(const OptionTable<T>& t, const T& o, bool a
 }
 
 template <class T>
-void expectRoundTrips(const OptionTable<T>& t) {
-  const T p = perturbed(t);
+void expectRoundTrips(const OptionTable<T>& t, const std::map<std::string, std::string>& texts = {}) {
+  const T p = perturbed(t, texts);
   const OptionValues values = optionValues(t, p);
   {
     const YamlCtx y{"options.yaml"};
@@ -193,6 +210,77 @@ TEST(OptionTables, EveryFieldSurvivesYamlJsonAndCommandLine) {
   expectRoundTrips(matchOptionTable());
   expectRoundTrips(playbackOptionTable());
   expectRoundTrips(presetFields());
+  EXPECT_EQ(memberCount<LoadOptions>(), 7);
+  EXPECT_EQ(loadOptionTable().size(), 7u);
+  expectRoundTrips(loadOptionTable(), {{"load.spacing_m", "0.3"},
+                                       {"load.intrinsics", "500,501,320.5,240"},
+                                       {"load.depth_scale_m", "0.001"},
+                                       {"load.baseline_m", "0.12"},
+                                       {"load.imu_axes", "z,-x,-y"}});
+}
+
+TEST(OptionTables, LoadTextFieldsRejectBadTextAndEmptyUnsets) {
+  const auto& t = loadOptionTable();
+  LoadOptions o;
+  setOptionText(t, o, "load.spacing_m", "0.3");
+  EXPECT_EQ(o.spacing_m, 0.3);
+  setOptionText(t, o, "load.spacing_m", "");
+  EXPECT_FALSE(o.spacing_m.has_value());
+  EXPECT_THROW(setOptionText(t, o, "load.spacing_m", "-1"), std::invalid_argument);
+  EXPECT_THROW(setOptionText(t, o, "load.intrinsics", "1,2,3"), std::invalid_argument);
+  EXPECT_THROW(setOptionText(t, o, "load.intrinsics", "0,2,3,4"), std::invalid_argument);
+  EXPECT_THROW(setOptionText(t, o, "load.format", "nope"), DatasetError);
+}
+
+// Other valid texts for an experiment's Text fields.
+std::map<std::string, std::string> experimentTexts(const std::string& name) {
+  return {{name + ".view-size", "161x121"},
+          {name + ".preset", "table-4.1-printed"},
+          {name + ".methods", "alv"},
+          {name + ".sweeps", bearingOnlySweepNames().back()}};
+}
+
+// An experiment's options survive YAML, JSON and --set, and its own arguments (what the
+// experiment command and the journals hold) read back to the same values.
+template <class T>
+void expectExperimentRoundTrips(const OptionTable<T>& t, const std::string& name, T (*read)(const ExperimentArgs&)) {
+  SCOPED_TRACE(name);
+  const auto texts = experimentTexts(name);
+  expectRoundTrips(t, texts);
+  const T p = perturbed(t, texts);
+  ExperimentArgs a;
+  for (const auto& f : t) {
+    EXPECT_EQ(f.section, name);
+    a.values[f.key] = formatOptionValue(f, f.get(p));
+  }
+  expectSame(t, p, read(a), "experiment arguments");
+  const Experiment* e = findExperiment(name);
+  ASSERT_NE(e, nullptr);
+  ASSERT_EQ(e->options.size(), t.size());  // the registry's options are the table's rows
+  for (size_t i = 0; i < t.size(); ++i) EXPECT_EQ(e->options[i].first, &t[i]);
+}
+
+TEST(OptionTables, EveryExperimentOptionRoundTrips) {
+  expectExperimentRoundTrips(rhsvTiltOptionTable(), "rhsv-tilt", &rhsvTiltOptions);
+  expectExperimentRoundTrips(rhsvClutterOptionTable(), "rhsv-clutter", &rhsvClutterOptions);
+  expectExperimentRoundTrips(omniStructureOptionTable(), "omni-structure", &omniStructureOptions);
+  expectExperimentRoundTrips(bearingOnlyFieldsOptionTable(), "bon-fields", &bearingOnlyFieldsOptions);
+}
+
+TEST(OptionTables, ExperimentOptionErrorsNameTheFlag) {
+  const Experiment* e = findExperiment("rhsv-tilt");
+  ASSERT_NE(e, nullptr);
+  for (const auto& [key, text] : std::vector<std::pair<std::string, std::string>>{
+           {"view-size", "160by120"}, {"roll", "61"}, {"starts", "sideways"}, {"trials", "0"}, {"preset", "nope"}}) {
+    ExperimentArgs a = defaultArgs(*e);
+    a.values[key] = text;
+    try {
+      rhsvTiltOptions(a);
+      ADD_FAILURE() << key << "=" << text << " accepted";
+    } catch (const std::invalid_argument& ex) {
+      EXPECT_EQ(std::string(ex.what()).rfind("--" + key + ":", 0), 0u) << ex.what();
+    }
+  }
 }
 
 TEST(OptionTables, BadValuesAreUsageErrorsNamingTheField) {

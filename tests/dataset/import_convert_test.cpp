@@ -4,12 +4,12 @@
 #include <sstream>
 
 #include "cli_runner.h"
-#include "util/errors.h"
 #include "dataset/import_convert.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"
 #include "import_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -133,7 +133,7 @@ TEST(Convert, CommandLine) {
   EXPECT_EQ(r.code, 2);
   r = cli({"info", src.string(), "--format", "nonsense"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("known: native, bob"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--format: expected one of auto, native, bob"), std::string::npos) << r.err;
   r = cli({"info", src.string(), "--intrinsics", "1,2,x,4"});
   EXPECT_EQ(r.code, 2);
   r = cli({"convert", "--help"});

@@ -9,17 +9,33 @@
 #include "experiments/experiments.h"
 #include "testing.h"
 #include "util/journal.h"
+#include "util/option_builders.h"
 
 namespace {
 
 std::atomic<int> g_runs{0};
+
+struct ToyOptions {
+  int trials = 5;  // units
+  int seed = 3;
+};
+const hl::OptionTable<ToyOptions>& toyTable() {
+  static const hl::OptionTable<ToyOptions> t = [] {
+    hl::OptionTable<ToyOptions> table;
+    hl::OptionTableBuilder<ToyOptions> b(table, "toy");
+    b.integer("trials", HL_OPTION(o.trials), {.help = "units"}, 1, 100);
+    b.integer("seed", HL_OPTION(o.seed), {.help = "seed"}, 0, 9);
+    return table;
+  }();
+  return t;
+}
 
 // A toy experiment: unit u's row is "u,u*u*seed"; the report sums the second column.
 hl::Experiment toy() {
   hl::Experiment e;
   e.name = "toy";
   e.summary = "test";
-  e.options = {{"trials", "5", "units"}, {"seed", "3", "seed"}};
+  e.options = hl::optionValues(toyTable(), ToyOptions{});
   e.units = [](const hl::ExperimentArgs& a) { return static_cast<int>(a.integer("trials", 1, 100)); };
   e.run_unit = [](const hl::ExperimentArgs& a, int u, const hl::JobContext& ctx) {
     ctx.throwIfCancelled();

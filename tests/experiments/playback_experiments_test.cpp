@@ -348,7 +348,7 @@ TEST(PlaybackExperiments, RegisteredWithTheirOptionsAndUnits) {
   } bad[] = {{"rhsv-tilt", "starts", "sideways", "starts"},
              {"rhsv-clutter", "world", "moon", "world"},
              {"rhsv-tilt", "preset", "table-9.9", "--preset"},
-             {"rhsv-clutter", "features", "surf", "extractor"},
+             {"rhsv-clutter", "features", "surf", "--features: expected one of"},
              {"bon-fields", "compass-reading", "both", "--compass-reading"}};
   for (const auto& b : bad) {
     const Experiment* e = findExperiment(b.experiment);

@@ -4,10 +4,10 @@
 
 #include <set>
 
-#include "util/errors.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -31,6 +31,7 @@ OptionValue perturbed(const PresetField& f, const OptionValue& v, int k) {
       const auto it = std::find(c.begin(), c.end(), std::get<std::string>(v));
       return c[static_cast<size_t>((it - c.begin() + 1)) % c.size()];
     }
+    case OptionKind::Text: ADD_FAILURE() << f.name() << ": presets have no text fields"; break;
   }
   return v;
 }

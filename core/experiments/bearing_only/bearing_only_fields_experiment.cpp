@@ -1,62 +1,73 @@
 #include "experiments/bearing_only/bearing_only_fields_experiment.h"
 
-#include <limits>
+#include <algorithm>
+#include <climits>
+#include <stdexcept>
 
 #include "experiments/bearing_only/bearing_only_fields_report.h"
 #include "experiments/bearing_only/bearing_only_fields_units.h"
+#include "experiments/experiment_options.h"
 #include "util/number_format.h"
+#include "util/option_builders.h"
 
 namespace hl {
 
-namespace {
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
-  return s;
+const OptionTable<BearingOnlyFieldsOptions>& bearingOnlyFieldsOptionTable() {
+  static const OptionTable<BearingOnlyFieldsOptions> table = [] {
+    OptionTable<BearingOnlyFieldsOptions> t;
+    OptionTableBuilder<BearingOnlyFieldsOptions> b(t, "bon-fields");
+    b.integer("trials", HL_OPTION(o.trials),
+              {.help = "random landmark layouts per setting", .source = "Schroeter & Newman 2008: 400"}, 1, 1000000);
+    b.integer("predsearch-trials", HL_OPTION(o.predsearch_trials),
+              {.help = "of those, how many also run the 1-degree PredSearchEDA variants (~150x the time per vector)"},
+              0, 1000000);
+    b.integer("seed", HL_OPTION(o.seed), {.help = "base seed of every simulation"}, 0, LLONG_MAX);
+    const auto list = [](auto member, const std::vector<std::string>& known) {
+      return std::pair{
+          [member](const BearingOnlyFieldsOptions& o) { return joinItemList(member(o)); },
+          [member, known](BearingOnlyFieldsOptions& o, const std::string& text) {
+            member(o) = parseItemList(text);
+            for (const auto& x : member(o))
+              if (std::find(known.begin(), known.end(), x) == known.end())
+                throw std::invalid_argument("unknown item '" + x + "' (known: " + joinItemList(known) + ")");
+          }};
+    };
+    const auto [mf, mp] = list(HL_OPTION(o.methods), bearingOnlyMethodNames());
+    b.textAs("methods", mf, mp, {.help = "comma-separated, among " + joinItemList(bearingOnlyMethodNames())});
+    const auto [sf, sp] = list(HL_OPTION(o.sweeps), bearingOnlySweepNames());
+    b.textAs("sweeps", sf, sp, {.help = "comma-separated, among " + joinItemList(bearingOnlySweepNames())});
+    b.enumeration("compass-reading", HL_OPTION(o.compass_reading), compassReadingFromString,
+                  {toString(CompassReading::Variance), toString(CompassReading::Sd)},
+                  {.help = "the paper's compass noise numbers: variance (square degrees, as printed) or sd (degrees)"});
+    b.metres("grid-step", HL_OPTION(o.sim.grid_step),
+             {.help = "grid resolution over the 10 x 10 m area",
+              .source = "Schroeter & Newman 2008: 0.2, i.e. "
+                        "51 x 51 cells"},
+             1e-3, 1e3);
+    b.metres("return-radius", HL_OPTION(o.target.return_radius),
+             {.help = "a walk along the field that ends this close to home has returned"}, 1e-6, 1e6);
+    b.flagAs(
+        "no-timings", [](const BearingOnlyFieldsOptions& o) { return !o.timings; },
+        [](BearingOnlyFieldsOptions& o, bool no_timings) { o.timings = !no_timings; },
+        {.help = "write every time as 0 (byte-identical output from run to run)"});
+    return t;
+  }();
+  return table;
 }
 
-}  // namespace
-
 BearingOnlyFieldsOptions bearingOnlyFieldsOptions(const ExperimentArgs& a) {
-  BearingOnlyFieldsOptions o;
-  o.trials = static_cast<int>(a.integer("trials", 1, 1000000));
-  o.predsearch_trials = static_cast<int>(a.integer("predsearch-trials", 0, 1000000));
-  o.seed = static_cast<std::uint64_t>(a.integer("seed", 0, std::numeric_limits<long long>::max()));
+  BearingOnlyFieldsOptions o = readExperimentOptions(bearingOnlyFieldsOptionTable(), a, BearingOnlyFieldsOptions{});
   o.threads = a.threads;
-  o.methods = a.list("methods");
-  o.sweeps = a.list("sweeps");
-  const auto reading = compassReadingFromString(a.text("compass-reading"));
-  if (!reading) throw std::invalid_argument("--compass-reading must be variance or sd");
-  o.compass_reading = *reading;
-  o.sim.grid_step = a.number("grid-step", 1e-3, 1e3);
-  o.target.return_radius = a.number("return-radius", 1e-6, 1e6);
-  o.timings = !a.flag("no-timings");
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
   return o;
 }
 
 Experiment bearingOnlyFieldsExperiment() {
-  const BearingOnlyFieldsOptions d;
   Experiment e;
   e.name = "bon-fields";
   e.summary =
       "Schroeter & Newman 2008 section 4: homing vector fields of the bearing-only methods under landmark uncertainty";
-  e.options = {
-      {"trials", std::to_string(d.trials), "random landmark layouts per setting (Schroeter & Newman 2008: 400)", false},
-      {"predsearch-trials", std::to_string(d.predsearch_trials),
-       "of those, how many also run the 1-degree PredSearchEDA variants (~150x the time per vector)", false},
-      {"seed", std::to_string(d.seed), "base seed of every simulation", false},
-      {"methods", joined(d.methods), "comma-separated, among " + joined(bearingOnlyMethodNames()), false},
-      {"sweeps", joined(d.sweeps), "comma-separated, among " + joined(bearingOnlySweepNames()), false},
-      {"compass-reading", toString(d.compass_reading),
-       "the paper's compass noise numbers: variance (square degrees, as printed) or sd (degrees)", false},
-      {"grid-step", formatShort(d.sim.grid_step),
-       "m, grid resolution over the 10 x 10 m area (Schroeter & Newman 2008: 0.2, i.e. 51 x 51 cells)", false},
-      {"return-radius", formatShort(d.target.return_radius),
-       "m: a walk along the field that ends this close to home has returned", false},
-      {"no-timings", "false", "write every time as 0 (byte-identical output from run to run)", true},
-  };
+  e.options = optionValues(bearingOnlyFieldsOptionTable(), BearingOnlyFieldsOptions{});
   // One unit per setting (sweep, value), each on one thread (units run side by side).
   e.units = [](const ExperimentArgs& a) {
     return static_cast<int>(bearingOnlyFieldsSettings(bearingOnlyFieldsOptions(a)).size());

@@ -15,7 +15,9 @@ namespace hl {
 
 Experiment bearingOnlyFieldsExperiment();
 
-// The options of a run (throws std::invalid_argument naming the option).
+// The option table (section "bon-fields") and the options of a run (throws
+// std::invalid_argument naming the option).
+const OptionTable<BearingOnlyFieldsOptions>& bearingOnlyFieldsOptionTable();
 BearingOnlyFieldsOptions bearingOnlyFieldsOptions(const ExperimentArgs& a);
 
 }  // namespace hl

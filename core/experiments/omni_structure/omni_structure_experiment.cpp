@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/experiment_options.h"
 #include "experiments/playback/playback_report.h"
+#include "experiments/playback/trial_option_rows.h"
 #include "sim/views.h"
 #include "util/number_format.h"
 
@@ -20,15 +22,6 @@ using Json = nlohmann::ordered_json;
 constexpr double kPaperStructurelessMs = 0.44;
 constexpr double kPaperStructureMs = 71.0;
 constexpr double kPaperInitialMs = 858.0;
-
-TrialOptions omniDefaults() {
-  TrialOptions o;
-  o.view_width = 720;  // 360 x 75 loses most KLT tracks on the first turn (see the header)
-  o.view_height = 150;
-  o.max_steps = 40;
-  o.reach_radius = 0.3;
-  return o;
-}
 
 TrialsSpec omniSpec(const OmniStructureOptions& o) {
   TrialsSpec s;
@@ -122,19 +115,35 @@ std::string omniStructureMethod(const std::string& condition) {
 std::string OmniStructureOptions::check() const {
   if (const std::string e = base.check(); !e.empty()) return e;
   if (world != "lab" && world != "field") return "world must be lab or field";
-  if (!(min_start_distance > 0.0 && max_start_distance >= min_start_distance && max_start_distance <= 3.0))
-    return "start distances must satisfy 0 < min <= max <= 3 m";
   if (!(heading_spread >= 0.0 && heading_spread <= kPi)) return "heading_spread must be in [0, 180] deg";
   return "";
 }
 
-OmniStructureOptions omniStructureOptions(const ExperimentArgs& a) {
+OmniStructureOptions omniStructureDefaults() {
   OmniStructureOptions o;
-  o.base = trialOptions(a);
-  o.world = a.text("world");
-  o.heading_spread = deg2rad(a.number("heading-spread", 0.0, 180.0));
-  if (o.world != "lab" && o.world != "field")
-    throw std::invalid_argument("--world: '" + o.world + "' is not lab or field");
+  o.base.view_width = 720;  // 360 x 75 loses most KLT tracks on the first turn (see the header)
+  o.base.view_height = 150;
+  o.base.max_steps = 40;
+  o.base.reach_radius = 0.3;
+  return o;
+}
+
+const OptionTable<OmniStructureOptions>& omniStructureOptionTable() {
+  static const OptionTable<OmniStructureOptions> table = [] {
+    OptionTable<OmniStructureOptions> t;
+    OptionTableBuilder<OmniStructureOptions> b(t, "omni-structure");
+    addTrialOptionRows(b, HL_OPTION(o.base), "WxH of the simulated panorama (360 degrees)");
+    b.choice("world", HL_OPTION(o.world), {"lab", "field"}, {.help = "lab or field"});
+    b.degrees("heading-spread", HL_OPTION(o.heading_spread),
+              {.help = "start heading = bearing to home + U(-spread, spread); 180: any heading"}, 0.0, 180.0);
+    return t;
+  }();
+  return table;
+}
+
+OmniStructureOptions omniStructureOptions(const ExperimentArgs& a) {
+  const OmniStructureOptions o = readExperimentOptions(omniStructureOptionTable(), a, omniStructureDefaults());
+  checkTrialOptions(o.base);
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
   return o;
 }
@@ -148,7 +157,7 @@ TrialPoses omniStructurePoses(const OmniStructureOptions& o, int trial) {
   const Eigen::Vector2d h = uniformIn(rng, home_area);
   p.home = Pose{.x = h.x(), .y = h.y(), .heading = rng.uniform(-kPi, kPi)};
   for (int k = 0; k < kMaxPoseDraws; ++k) {
-    const double r = rng.uniform(o.min_start_distance, o.max_start_distance), b = rng.uniform(-kPi, kPi);
+    const double r = rng.uniform(kOmniMinStartDistance, kOmniMaxStartDistance), b = rng.uniform(-kPi, kPi);
     const Eigen::Vector2d s = h + r * Eigen::Vector2d(std::cos(b), std::sin(b));
     if (!start_area.contains(s)) continue;
     const double towards = std::atan2(h.y() - s.y(), h.x() - s.x());
@@ -159,16 +168,11 @@ TrialPoses omniStructurePoses(const OmniStructureOptions& o, int trial) {
 }
 
 Experiment omniStructureExperiment() {
-  OmniStructureOptions d;
-  d.base = omniDefaults();
   Experiment e;
   e.name = "omni-structure";
   e.summary =
       "Goedemé et al. 2005 V-B: structureless (argyros) vs structure-based (goedeme-ekf) homing on tracked panoramas";
-  e.options = trialOptionList(d.base, "WxH of the simulated panorama (360 degrees)");
-  e.options.push_back({"world", d.world, "lab or field", false});
-  e.options.push_back({"heading-spread", formatShort(rad2deg(d.heading_spread)),
-                       "deg, start heading = bearing to home + U(-spread, spread); 180: any heading", false});
+  e.options = optionValues(omniStructureOptionTable(), omniStructureDefaults());
   e.units = [](const ExperimentArgs& a) {
     return omniStructureOptions(a).base.trials * static_cast<int>(omniStructureConditions().size());
   };

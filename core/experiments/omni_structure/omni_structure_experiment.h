@@ -37,16 +37,22 @@
 
 namespace hl {
 
+// Starts lie this far from home (Goedemé et al. 2005: 1 to 2 m); not options, the paper's.
+inline constexpr double kOmniMinStartDistance = 1.0;  // m
+inline constexpr double kOmniMaxStartDistance = 2.0;  // m
+
 struct OmniStructureOptions {
   TrialOptions base;                      // trials, seed, view size (panorama), steps, noise, reach radius
   std::string world = "lab";              // "lab" or "field"
-  double min_start_distance = 1.0;        // m (Goedemé et al. 2005: 1 to 2 m)
-  double max_start_distance = 2.0;        // m
   double heading_spread = deg2rad(30.0);  // rad, start heading = bearing to home + U(-spread, spread)
   std::string check() const;              // empty if valid, else the offending field
 };
 
-OmniStructureOptions omniStructureOptions(const ExperimentArgs& a);  // throws std::invalid_argument
+// The defaults (720 x 150 panoramas, 40 steps, reach radius 0.3 m), the option table
+// (section "omni-structure") and the options of a run (throws std::invalid_argument).
+OmniStructureOptions omniStructureDefaults();
+const OptionTable<OmniStructureOptions>& omniStructureOptionTable();
+OmniStructureOptions omniStructureOptions(const ExperimentArgs& a);
 TrialPoses omniStructurePoses(const OmniStructureOptions& o, int trial);
 std::vector<std::string> omniStructureConditions();             // {"structureless", "structure-based"}
 std::string omniStructureMethod(const std::string& condition);  // "argyros" or "goedeme-ekf"

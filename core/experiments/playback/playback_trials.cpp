@@ -90,31 +90,7 @@ std::string TrialOptions::check() const {
   return "";
 }
 
-std::vector<ExperimentOption> trialOptionList(const TrialOptions& d, const std::string& view_help) {
-  return {
-      {"trials", std::to_string(d.trials), "trials per condition (Fang & Lyons 2018: 10)", false},
-      {"seed", std::to_string(d.seed), "base seed: trial t of every condition uses hashCombine(seed, t)", false},
-      {"view-size", std::to_string(d.view_width) + "x" + std::to_string(d.view_height), view_help, false},
-      {"max-steps", std::to_string(d.max_steps), "homing steps (views) per run at most", false},
-      {"motion-noise", formatShort(d.motion_noise), "relative standard deviation of executed turns and drives", false},
-      {"reach-radius", formatShort(d.reach_radius), "m: a run that stops closer than this to home reached it", false},
-      {"preset", d.preset, presetHelp() + ", for every run", false},
-      {"features", d.extractor, "feature extractor of every run: sift, sift-upright, orb, akaze", false},
-  };
-}
-
-TrialOptions trialOptions(const ExperimentArgs& a) {
-  TrialOptions o;
-  o.trials = static_cast<int>(a.integer("trials", 1, 100000));
-  o.seed = static_cast<std::uint64_t>(a.integer("seed", 0, std::numeric_limits<long long>::max()));
-  const auto [w, h] = viewSizeOption(a, "view-size");
-  o.view_width = w;
-  o.view_height = h;
-  o.max_steps = static_cast<int>(a.integer("max-steps", 1, 100000));
-  o.motion_noise = a.number("motion-noise", 0.0, 0.5);
-  o.reach_radius = a.number("reach-radius", 1e-3, 100.0);
-  o.preset = a.text("preset");
-  o.extractor = a.text("features");
+void checkTrialOptions(const TrialOptions& o) {
   HomingOptions probe;
   try {
     applyNamedPreset(o.preset, probe);  // fail before any trial runs
@@ -122,7 +98,6 @@ TrialOptions trialOptions(const ExperimentArgs& a) {
     throw std::invalid_argument(std::string("--preset: ") + e.what());
   }
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
-  return o;
 }
 
 std::pair<int, int> unitOf(const std::string& name, int unit, int trials, size_t conditions) {
@@ -320,13 +295,12 @@ PlaybackRun trackRun(const TrialRow& r) {
   return run;
 }
 
-std::pair<int, int> viewSizeOption(const ExperimentArgs& a, const std::string& name) {
-  const std::string t = a.text(name);
+std::pair<int, int> parseViewSizeText(const std::string& t) {
   const size_t x = t.find('x');
   const auto w = x == std::string::npos ? std::nullopt : parseInteger(t.substr(0, x));
   const auto h = x == std::string::npos ? std::nullopt : parseInteger(t.substr(x + 1));
   if (!w || !h || *w < 16 || *h < 16 || *w > 4096 || *h > 4096)
-    throw std::invalid_argument("--" + name + ": '" + t + "' is not WIDTHxHEIGHT with sizes in [16, 4096]");
+    throw std::invalid_argument("'" + t + "' is not WIDTHxHEIGHT with sizes in [16, 4096]");
   return {static_cast<int>(*w), static_cast<int>(*h)};
 }
 

@@ -60,10 +60,10 @@ struct TrialOptions {
   std::string check() const;               // empty if valid, else the offending field
 };
 
-// The shared options as registry entries (defaults from `d`; `view_help` says what the
-// view size is) and read back (throws std::invalid_argument naming the option).
-std::vector<ExperimentOption> trialOptionList(const TrialOptions& d, const std::string& view_help);
-TrialOptions trialOptions(const ExperimentArgs& a);
+// The shared options are rows of each experiment's table (trial_option_rows.h). This checks
+// what the rows cannot: the struct's check() and that the preset exists (before any trial
+// runs); throws std::invalid_argument naming the option.
+void checkTrialOptions(const TrialOptions& o);
 
 // Condition index and trial of unit `unit` (unit = condition x trials + trial); throws
 // std::invalid_argument naming experiment `name` outside [0, trials x conditions).
@@ -130,7 +130,7 @@ std::vector<TrialRow> parseTrialRows(const std::vector<std::string>& unit_texts)
 // and collision flags.
 PlaybackRun trackRun(const TrialRow& r);
 
-// "--NAME WxH" as two positive sizes; throws std::invalid_argument naming the option.
-std::pair<int, int> viewSizeOption(const ExperimentArgs& a, const std::string& name);
+// "WxH" as two sizes in [16, 4096]; throws std::invalid_argument saying what is wrong.
+std::pair<int, int> parseViewSizeText(const std::string& text);
 
 }  // namespace hl

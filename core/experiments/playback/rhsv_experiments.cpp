@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "experiments/experiment_options.h"
 #include "experiments/playback/playback_report.h"
 #include "sim/views.h"
 #include "util/number_format.h"
@@ -12,26 +13,9 @@ namespace hl {
 
 namespace {
 
-const char* kStripHelp = "WxH of each of the 5 stereo strip sub-images (Fang & Lyons 2018: 320x240)";
-
-TrialOptions tiltDefaults() {
-  TrialOptions o;
-  o.trials = 30;  // the paper's 10 have little power against an effect of this size; its 10 are reported too
-  o.max_steps = 30;
-  o.extractor = "sift";  // Fang & Lyons match SIFT features (upright SIFT is the omnidirectional papers')
-  return o;
-}
-
 bool anyStart(const std::string& condition) { return condition.ends_with("-any"); }
 std::string baseCondition(const std::string& condition) {
   return anyStart(condition) ? condition.substr(0, condition.size() - 4) : condition;
-}
-
-TrialOptions clutterDefaults() {
-  TrialOptions o;
-  o.max_steps = 60;  // the way round the barriers is long
-  o.extractor = "sift";
-  return o;
 }
 
 ViewSpec stripSpec(const TrialOptions& o) { return simStripSpec(o.view_width, o.view_height); }
@@ -112,22 +96,15 @@ std::string RhsvClutterOptions::check() const {
 }
 
 RhsvTiltOptions rhsvTiltOptions(const ExperimentArgs& a) {
-  RhsvTiltOptions o;
-  o.base = trialOptions(a);
-  o.roll = deg2rad(a.number("roll", -60.0, 60.0));
-  o.min_start_distance = a.number("min-start-distance", 0.0, 3.0);
-  o.heading_spread = deg2rad(a.number("heading-spread", 0.0, 180.0));
-  o.max_lateral = a.number("max-lateral", 0.0, 10.0);
-  o.starts = a.text("starts");
+  const RhsvTiltOptions o = readExperimentOptions(rhsvTiltOptionTable(), a, rhsvTiltDefaults());
+  checkTrialOptions(o.base);
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
   return o;
 }
 
 RhsvClutterOptions rhsvClutterOptions(const ExperimentArgs& a) {
-  RhsvClutterOptions o;
-  o.base = trialOptions(a);
-  o.heading_spread = deg2rad(a.number("heading-spread", 0.0, 180.0));
-  o.world = a.text("world");
+  const RhsvClutterOptions o = readExperimentOptions(rhsvClutterOptionTable(), a, rhsvClutterDefaults());
+  checkTrialOptions(o.base);
   if (const std::string e = o.check(); !e.empty()) throw std::invalid_argument(e);
   return o;
 }
@@ -163,27 +140,12 @@ TrialPoses rhsvClutterPoses(const RhsvClutterOptions& o, int trial) {
 }
 
 Experiment rhsvTiltExperiment() {
-  RhsvTiltOptions d;
-  d.base = tiltDefaults();
   Experiment e;
   e.name = "rhsv-tilt";
   e.summary =
       "Fang & Lyons Table 4.2: HSV level, HSV to a rolled home view, RHSV to a rolled home view (lab world), from "
       "starts near home's axis and from starts anywhere";
-  e.options = trialOptionList(d.base, kStripHelp);
-  e.options.push_back(
-      {"roll", formatShort(rad2deg(d.roll)), "deg, roll of the robot when the home view is taken", false});
-  e.options.push_back(
-      {"min-start-distance", formatShort(d.min_start_distance), "m, start at least this far from home", false});
-  e.options.push_back({"heading-spread", formatShort(rad2deg(d.heading_spread)),
-                       "deg, start heading = home heading + U(-spread, spread)", false});
-  e.options.push_back({"max-lateral", formatShort(d.max_lateral),
-                       "m, near-axis starts: the offset across the home's heading at most this (HSV stalls from "
-                       "lateral offsets)",
-                       false});
-  e.options.push_back({"starts", d.starts,
-                       "axis (within --max-lateral of home's axis), any (the paper's arbitrary starts) or both",
-                       false});
+  e.options = optionValues(rhsvTiltOptionTable(), rhsvTiltDefaults());
   e.units = [](const ExperimentArgs& a) {
     const RhsvTiltOptions o = rhsvTiltOptions(a);
     return o.base.trials * static_cast<int>(rhsvTiltConditions(o).size());
@@ -210,18 +172,12 @@ Experiment rhsvTiltExperiment() {
 }
 
 Experiment rhsvClutterExperiment() {
-  RhsvClutterOptions d;
-  d.base = clutterDefaults();
   Experiment e;
   e.name = "rhsv-clutter";
   e.summary =
       "Fang & Lyons Table 4.3: HSV and RHSV (angular and body sonar clearance) through interleaved screens "
       "(clutter-lab world)";
-  e.options = trialOptionList(d.base, kStripHelp);
-  e.options.push_back({"heading-spread", formatShort(rad2deg(d.heading_spread)),
-                       "deg, home and start headings = west + U(-spread, spread)", false});
-  e.options.push_back({"world", d.world,
-                       "clutter-lab (screens as in the paper's Fig. 6) or clutter (two wall-to-wall barriers)", false});
+  e.options = optionValues(rhsvClutterOptionTable(), rhsvClutterDefaults());
   e.units = [](const ExperimentArgs& a) {
     return rhsvClutterOptions(a).base.trials * static_cast<int>(rhsvClutterConditions().size());
   };

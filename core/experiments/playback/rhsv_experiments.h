@@ -68,7 +68,14 @@ struct TrialPoses {
   Pose home, start;
 };
 
-RhsvTiltOptions rhsvTiltOptions(const ExperimentArgs& a);  // throws std::invalid_argument naming the option
+// The experiments' defaults (rhsv-tilt: 30 trials of 30 steps, rhsv-clutter: 60 steps; both
+// SIFT, as Fang & Lyons match), option tables (sections "rhsv-tilt", "rhsv-clutter") and the
+// options of a run (throw std::invalid_argument naming the option).
+RhsvTiltOptions rhsvTiltDefaults();
+RhsvClutterOptions rhsvClutterDefaults();
+const OptionTable<RhsvTiltOptions>& rhsvTiltOptionTable();
+const OptionTable<RhsvClutterOptions>& rhsvClutterOptionTable();
+RhsvTiltOptions rhsvTiltOptions(const ExperimentArgs& a);
 RhsvClutterOptions rhsvClutterOptions(const ExperimentArgs& a);
 // Home level (roll added per condition); any_start lifts the max_lateral bound (the same
 // home, the start drawn from the same stream).
