@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "dataset/load.h"
+#include "eval/field_option_tables.h"
 #include "eval/field_report.h"
 #include "eval/field_run.h"
 #include "eval/grid_field.h"
@@ -48,59 +49,36 @@ int runField(const std::vector<std::string>& args, Io io) {
       "(same name, .json); prints the summary table. Finished pairs are journalled in OUT.journal: a killed run\n"
       "rerun with the same arguments resumes there; the journal is removed once the outputs are written."};
   app.name(args.empty() ? "field" : args[0]);
-  std::string dataset, home_text, method = "all", preset, out = "field.csv", plot, shard_text;
-  std::optional<double> rr_step, rr_radius;
-  std::optional<int> rr_steps;
-  int threads = 0;
+  std::string dataset, home_text, preset, out = "field.csv", plot;
   bool json = false, quiet = false, restart = false;
   LoadFlags load;
   FeatureFlags features;
   app.add_option("DATASET", dataset, "grid dataset folder")->required();
   app.add_option("--home", home_text, "home snapshot id, a comma-separated list, or all (every grid cell)")->required();
-  app.add_option("--method", method, methodListHelp())->capture_default_str();
   app.add_option("--preset", preset, presetHelp());
   app.add_option("--out,-o", out, "CSV of the rows (one per home, cell and method); the JSON summary goes next to it")
       ->capture_default_str();
   app.add_option("--plot", plot,
                  "quiver plot FILE.svg (and FILE.png) per home and method; with more than one of either, named\n"
                  "FILE-HOME-METHOD.svg/.png");
-  app.add_option("--threads", threads, "pairs in parallel (0 = all cores); results do not depend on it")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--shard", shard_text,
-                 "K/N: compute only pairs k with k mod N = K-1 and write only their rows (no summaries or plots:\n"
-                 "those need all rows; join the shards' CSVs with `hominglab-cli merge --dataset DATASET`)");
   app.add_flag("--restart", restart, "discard the journal of an earlier interrupted run instead of resuming it");
-  app.add_option("--rr-step", rr_step, "return ratio: step of the simulated walk, m (default: the grid spacing)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--rr-radius", rr_radius,
-                 "return ratio: home is reached within this distance, m (default: 1.5 spacings)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--rr-steps", rr_steps, "return ratio: step limit of a walk (default: 2 (nx + ny))")
-      ->check(CLI::PositiveNumber);
   app.add_flag("--json", json, "print the JSON summary instead of the table");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   addLoadOptions(app, load);
   GridFieldOptions o;
+  FieldRequest r;
+  features.flags.add(app, fieldOptionTable(), o);
+  features.flags.add(app, returnRatioOptionTable(), r.return_ratio);
   addFeatureOptions(app, features, true);
   features.flags.add(app, presetFields(), o.homing, /*dedicated=*/false);
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
   std::unique_ptr<FieldRun> run;
   try {
-    if (!shard_text.empty()) {
-      const auto [k, n] = parseShard(shard_text, "--shard");
-      o.shard = k - 1;
-      o.shards = n;
-    }
     if (!preset.empty()) applyNamedPreset(preset, o.homing);
     features.flags.apply();
-    o.methods = parseMethodList(method, "--method");
     o.features = features.options();
-    o.threads = threads;
-    FieldRequest r;
     r.options = o;
-    r.return_ratio = {rr_step, rr_radius, rr_steps};
     r.preset = preset;
     r.out = out;
     r.plot = plot;

@@ -15,6 +15,7 @@
 #include "dataset/image_io.h"
 #include "dataset/load.h"
 #include "dataset/native_format.h"
+#include "eval/field_option_tables.h"
 #include "eval/field_report.h"
 #include "experiments/experiments.h"
 #include "parse.h"
@@ -163,13 +164,13 @@ int runMerge(const std::vector<std::string>& args, Io io) {
   app.add_option("--out,-o", out_dir, "output folder (created if needed)")->required();
   app.add_option("--dataset", dataset, "field shards: the dataset folder they were computed on");
   app.add_flag("--plot", plot, "field shards: also write quiver plots (SVG and PNG) per home and method");
-  app.add_option("--rr-step", rr.step, "field shards: return-ratio walk step, m (default: the shards' own)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--rr-radius", rr.radius, "field shards: return-ratio home radius, m")->check(CLI::PositiveNumber);
-  app.add_option("--rr-steps", rr.max_steps, "field shards: return-ratio step limit")->check(CLI::PositiveNumber);
+  OptionFlags rr_flags;  // field shards: empty values are the shards' own
+  rr_flags.mention_set = false;
+  rr_flags.add(app, returnRatioOptionTable(), rr);
   addLoadOptions(app, load);
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
+    rr_flags.apply();
     const size_t json = static_cast<size_t>(
         std::count_if(files.begin(), files.end(), [](const std::string& f) { return endsWith(f, ".json"); }));
     const size_t csv = static_cast<size_t>(

@@ -1,5 +1,7 @@
 #include "option_flags.h"
 
+#include <stdexcept>
+
 #include <CLI/CLI.hpp>
 
 #include "util/errors.h"
@@ -79,7 +81,16 @@ void OptionFlags::addSet(CLI::App& app) {
 
 void OptionFlags::apply() const {
   for (size_t i = 0; i < bindings_.size(); ++i)
-    if (given_[i]) bindings_[i].set(parseOptionValue(*bindings_[i].spec, *given_[i], "command line", 0));
+    if (given_[i]) {
+      const OptionSpec& spec = *bindings_[i].spec;
+      try {
+        bindings_[i].set(parseOptionValue(spec, *given_[i], "command line", 0));
+      } catch (const std::invalid_argument& e) {  // a text field's own check: name the flag given
+        std::string m = e.what();
+        if (m.rfind(spec.name() + ": ", 0) == 0) m = m.substr(spec.name().size() + 2);
+        throw std::invalid_argument(spec.flag.substr(0, spec.flag.find(',')) + ": " + m);
+      }
+    }
   for (const std::string& s : sets_) {
     const auto eq = s.find('=');
     const Binding* b = find(s.substr(0, eq));

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "dataset/load_option_table.h"
+#include "eval/field_option_tables.h"
 #include "experiments/experiments.h"
 #include "features/feature_option_tables.h"
 #include "homing/preset_fields.h"
@@ -59,6 +60,14 @@ std::vector<Part> parts() {
   for (const std::string& s : presetSections())
     out.push_back({s, "Homing: options of " + methodsOf(s) + " (`HomingOptions`, core/homing/homing_options.h).",
                    sectionValues(presetFields(), s)});
+  out.push_back({"field",
+                 "A vector-field run (`GridFieldOptions`, core/eval/grid_field.h): `hominglab-cli field`; its homing "
+                 "and feature options are the sections above.",
+                 optionValues(fieldOptionTable(), GridFieldOptions{})});
+  out.push_back({"return_ratio",
+                 "The return ratio of a field (`ReturnRatioOptions`, core/eval/field_report.h): `field` and `merge`. "
+                 "An empty text leaves the value to the grid.",
+                 optionValues(returnRatioOptionTable(), ReturnRatioOptions{})});
   out.push_back({"load",
                  "Opening a dataset (`LoadOptions`, core/dataset/import_options.h): the flags of every command that "
                  "reads one. An empty text leaves the value to the dataset's side files.",

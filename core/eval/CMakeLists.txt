@@ -6,6 +6,7 @@ hominglab_add_library(hl_eval
   SOURCES
     experiment_output.cpp
     field_image.cpp
+    field_option_tables.cpp
     field_report.cpp
     field_run.cpp
     grid_field.cpp

@@ -30,6 +30,7 @@
 #include "features/feature_cache.h"
 #include "homing/homing_options.h"
 #include "homing/homing_vector.h"
+#include "homing/registry.h"
 #include "jobs/progress.h"
 #include "pipeline/pair_matching.h"
 #include "util/journal.h"
@@ -37,7 +38,7 @@
 namespace hl {
 
 struct GridFieldOptions {
-  std::vector<std::string> methods;  // registry names, in output order
+  std::vector<std::string> methods = methodNames();  // registry names, in output order (default: all)
   HomingOptions homing;
   FeatureOptions features;
   int threads = 0;  // pairs in parallel; 0 = all cores

@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "dataset/load_option_table.h"
+#include "eval/field_option_tables.h"
 #include "experiments/bearing_only/bearing_only_fields_experiment.h"
 #include "experiments/experiments.h"
 #include "experiments/omni_structure/omni_structure_experiment.h"
@@ -217,6 +218,21 @@ TEST(OptionTables, EveryFieldSurvivesYamlJsonAndCommandLine) {
                                        {"load.depth_scale_m", "0.001"},
                                        {"load.baseline_m", "0.12"},
                                        {"load.imu_axes", "z,-x,-y"}});
+}
+
+TEST(OptionTables, FieldAndReturnRatioRoundTrip) {
+  EXPECT_EQ(memberCount<GridFieldOptions>(), 6);  // methods, threads, shard (K/N: shard and shards) + homing, features
+  EXPECT_EQ(fieldOptionTable().size(), 3u);
+  expectRoundTrips(fieldOptionTable(), {{"field.methods", "alv,grad-nw"}, {"field.shard", "2/3"}});
+  EXPECT_EQ(memberCount<ReturnRatioOptions>(), 3);
+  expectRoundTrips(
+      returnRatioOptionTable(),
+      {{"return_ratio.step_m", "0.25"}, {"return_ratio.radius_m", "0.4"}, {"return_ratio.max_steps", "7"}});
+  GridFieldOptions o;
+  EXPECT_THROW(setOptionText(fieldOptionTable(), o, "field.methods", "alv,nope"), std::invalid_argument);
+  EXPECT_THROW(setOptionText(fieldOptionTable(), o, "field.shard", "3/2"), std::invalid_argument);
+  setOptionText(fieldOptionTable(), o, "field.methods", "all");
+  EXPECT_EQ(o.methods, methodNames());
 }
 
 TEST(OptionTables, LoadTextFieldsRejectBadTextAndEmptyUnsets) {
