@@ -12,6 +12,7 @@
 #include "homing/registry.h"
 #include "parse.h"
 #include "playback/playback_option_table.h"
+#include "sim/simulation_options.h"
 
 namespace hl::cli {
 
@@ -68,6 +69,10 @@ std::vector<Part> parts() {
                  "The return ratio of a field (`ReturnRatioOptions`, core/eval/field_report.h): `field` and `merge`. "
                  "An empty text leaves the value to the grid.",
                  optionValues(returnRatioOptionTable(), ReturnRatioOptions{})});
+  out.push_back({"simulate",
+                 "A simulated dataset (`SimulationOptions`, core/sim/simulation_options.h): `hominglab-cli simulate`; "
+                 "its layout lists (--home, --route, --pose) are not options.",
+                 optionValues(simulationOptionTable(), SimulationOptions{})});
   out.push_back({"load",
                  "Opening a dataset (`LoadOptions`, core/dataset/import_options.h): the flags of every command that "
                  "reads one. An empty text leaves the value to the dataset's side files.",

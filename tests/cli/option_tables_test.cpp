@@ -24,6 +24,7 @@
 #include "homing/registry.h"
 #include "option_flags.h"
 #include "playback/playback_option_table.h"
+#include "sim/simulation_options.h"
 #include "util/errors.h"
 #include "util/option_json.h"
 #include "util/option_yaml.h"
@@ -233,6 +234,26 @@ TEST(OptionTables, FieldAndReturnRatioRoundTrip) {
   EXPECT_THROW(setOptionText(fieldOptionTable(), o, "field.shard", "3/2"), std::invalid_argument);
   setOptionText(fieldOptionTable(), o, "field.methods", "all");
   EXPECT_EQ(o.methods, methodNames());
+}
+
+TEST(OptionTables, SimulationOptionsRoundTrip) {
+  // 22 rows over 26 members: each size row holds a width and a height, spacing DX and DY.
+  EXPECT_EQ(memberCount<SimulationOptions>(), 26);
+  EXPECT_EQ(simulationOptionTable().size(), 22u);
+  expectRoundTrips(simulationOptionTable(), {{"simulate.name", "mine"},
+                                             {"simulate.views", "pano,rgbd"},
+                                             {"simulate.strip_size", "160x120"},
+                                             {"simulate.pano_size", "360x75"},
+                                             {"simulate.rgbd_size", "320x240"},
+                                             {"simulate.grid", "3x4"},
+                                             {"simulate.origin", "-1,0.5"},
+                                             {"simulate.spacing", "0.25,0.5"},
+                                             {"simulate.route_name", "path"}});
+  SimulationOptions o;
+  EXPECT_THROW(setOptionText(simulationOptionTable(), o, "simulate.views", "pano,fisheye"), std::invalid_argument);
+  EXPECT_THROW(setOptionText(simulationOptionTable(), o, "simulate.spacing", "0,1"), std::invalid_argument);
+  o.views.clear();
+  EXPECT_THROW(simulationRequest(o), std::invalid_argument);
 }
 
 TEST(OptionTables, LoadTextFieldsRejectBadTextAndEmptyUnsets) {
