@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "dataset/load_option_table.h"
 #include "eval/field_option_tables.h"
+#include "eval/playback_request.h"
 #include "experiments/experiments.h"
 #include "features/feature_option_tables.h"
 #include "homing/preset_fields.h"
@@ -58,6 +59,10 @@ std::vector<Part> parts() {
                    s == "playback" ? "The playback runner (`PlaybackOptions`, core/playback/playback.h)."
                                    : "Motion noise of playbacks (`MotionNoise`, core/playback/robot.h).",
                    sectionValues(playbackOptionTable(), s)});
+  out.push_back({"world",
+                 "A synthetic world's sensors, rendering and collisions (`WorldEnvironmentOptions`, "
+                 "core/playback/environment.h): `playback --world`, whose defaults these are.",
+                 optionValues(worldEnvironmentOptionTable(), PlaybackRequest{}.world_options)});
   for (const std::string& s : presetSections())
     out.push_back({s, "Homing: options of " + methodsOf(s) + " (`HomingOptions`, core/homing/homing_options.h).",
                    sectionValues(presetFields(), s)});

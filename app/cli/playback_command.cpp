@@ -68,11 +68,9 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
   app.name(args.empty() ? "playback" : args[0]);
   std::string dataset, dataset_opt, world_name, home_text, start_text, preset, out, view_size;
   uint64_t world_seed = 1;
-  int supersample = 1, threads = 0;
   bool json = false;
-  double imu_noise_deg = 0, compass_noise_deg = 0, sonar_noise = 0;
   PlaybackOptions po;
-  WorldEnvironmentOptions wo;
+  WorldEnvironmentOptions wo = PlaybackRequest{}.world_options;  // supersample 1: playback renders often
   LoadFlags load;
   FeatureFlags features;
   auto* pos = app.add_option("DATASET", dataset, "grid database folder (or --dataset)");
@@ -91,23 +89,15 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
   app.add_option("--out,-o", out, "output folder (created if needed)")->required();
   app.add_flag("--json", json, "print the run's JSON summary instead of the text summary");
   app.add_option("--world-seed", world_seed, "seed of the world's textures")->capture_default_str();
-  app.add_option("--imu-noise", imu_noise_deg, "world: IMU roll/pitch noise std, degrees")->capture_default_str();
-  app.add_option("--compass-noise", compass_noise_deg, "world: compass noise std, degrees")->capture_default_str();
-  app.add_option("--sonar-noise", sonar_noise, "world: sonar noise std, m")->capture_default_str();
   app.add_option(
       "--view-size", view_size,
       "world: rendered size WxH (strip: each of the 5 sub-images, default 160x120; pano 360x75; rgbd 320x240)");
-  app.add_option("--robot-radius", wo.robot_radius, "world: m, the robot's disc for collisions")->capture_default_str();
-  app.add_option("--supersample", supersample, "world: antialiasing, NxN samples per pixel")
-      ->check(CLI::Range(1, 8))
-      ->capture_default_str();
-  app.add_option("--threads", threads, "world: render threads (0 = all cores); results do not depend on it")
-      ->capture_default_str();
   addLoadOptions(app, load);
   addFeatureOptions(
       app, features, true,
       "world: the rendered view, strip (default), pano or rgbd; dataset: a view by name (default: the first)");
   features.flags.add(app, playbackOptionTable(), po);
+  features.flags.add(app, worldEnvironmentOptionTable(), wo);
   features.flags.add(app, presetFields(), po.homing, /*dedicated=*/false);
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
@@ -131,11 +121,6 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
       r.view = features.view.empty() ? "strip" : features.view;
       r.view_size = view_size;
       r.world_options = wo;
-      r.world_options.noise.imu_sigma = deg2rad(imu_noise_deg);
-      r.world_options.noise.compass_sigma = deg2rad(compass_noise_deg);
-      r.world_options.noise.sonar_sigma = sonar_noise;
-      r.world_options.render.supersample = supersample;
-      r.world_options.render.threads = threads;
       r.home = parsePose(home_text, "--home");
       r.start = parsePose(start_text, "--start");
     } else {

@@ -93,4 +93,30 @@ const OptionTable<PlaybackOptions>& playbackOptionTable() {
   return t;
 }
 
+const OptionTable<WorldEnvironmentOptions>& worldEnvironmentOptionTable() {
+  static const OptionTable<WorldEnvironmentOptions> table = [] {
+    OptionTable<WorldEnvironmentOptions> t;
+    OptionTableBuilder<WorldEnvironmentOptions> b(t, "world");
+    b.degrees("imu_noise_deg", HL_OPTION(o.noise.imu_sigma),
+              {.help = "IMU roll/pitch noise standard deviation", .flag = "--imu-noise"}, 0, 90);
+    b.degrees("compass_noise_deg", HL_OPTION(o.noise.compass_sigma),
+              {.help = "compass noise standard deviation", .flag = "--compass-noise"}, 0, 180);
+    b.metres("sonar_noise_m", HL_OPTION(o.noise.sonar_sigma),
+             {.help = "sonar noise standard deviation", .flag = "--sonar-noise"});
+    b.integer("supersample", HL_OPTION(o.render.supersample),
+              {.help = "antialiasing: NxN samples per pixel", .flag = "--supersample"}, 1, 16);
+    b.integer("threads", HL_OPTION(o.render.threads),
+              {.help = "render threads (0 = all cores); results do not depend on it", .flag = "--threads"}, 0, 4096);
+    b.metres(
+        "robot_radius_m", HL_OPTION(o.robot_radius),
+        {.help = "the robot's disc for collisions", .source = "Pioneer 3-AT: about 0.26 m", .flag = "--robot-radius"});
+    b.metres("robot_height_m", HL_OPTION(o.robot_height),
+             {.help = "obstacles lower than this are hit; higher ones pass over"});
+    b.metres("collision_step_m", HL_OPTION(o.collision_step),
+             {.help = "resolution of the collision sweep along a move"}, 1e-4);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace hl

@@ -4,11 +4,16 @@
 // (extractorOptionTable, matchOptionTable) have their own. CLI flags of `playback`, the GUI's
 // Playback form and docs/options.md come from these rows.
 
+#include "playback/environment.h"
 #include "playback/playback.h"
 #include "util/option_table.h"
 
 namespace hl {
 
 const OptionTable<PlaybackOptions>& playbackOptionTable();
+
+// A synthetic world's sensors, rendering and collisions (WorldEnvironmentOptions, section
+// "world"): `playback --world`'s flags.
+const OptionTable<WorldEnvironmentOptions>& worldEnvironmentOptionTable();
 
 }  // namespace hl

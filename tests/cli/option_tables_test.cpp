@@ -256,6 +256,15 @@ TEST(OptionTables, SimulationOptionsRoundTrip) {
   EXPECT_THROW(simulationRequest(o), std::invalid_argument);
 }
 
+TEST(OptionTables, WorldEnvironmentOptionsRoundTrip) {
+  // noise (3) + render (2) + the robot's radius, height and collision step.
+  EXPECT_EQ(memberCount<WorldEnvironmentOptions>(), 5);
+  EXPECT_EQ(memberCount<SensorNoise>(), 3);
+  EXPECT_EQ(memberCount<RenderOptions>(), 2);
+  EXPECT_EQ(worldEnvironmentOptionTable().size(), 3u + 2u + 3u);
+  expectRoundTrips(worldEnvironmentOptionTable());
+}
+
 TEST(OptionTables, LoadTextFieldsRejectBadTextAndEmptyUnsets) {
   const auto& t = loadOptionTable();
   LoadOptions o;
