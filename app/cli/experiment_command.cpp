@@ -9,10 +9,10 @@
 #include <ostream>
 
 #include "commands.h"
-#include "dataset/native_format.h"
 #include "experiments/experiment_options.h"
 #include "experiments/experiments.h"
 #include "parse.h"
+#include "util/atomic_file.h"
 #include "util/journal.h"
 
 namespace hl::cli {

@@ -8,15 +8,15 @@
 #include "commands.h"
 #include "dataset/image_io.h"
 #include "dataset/load.h"
-#include "dataset/native_format.h"
 #include "feature_flags.h"
-#include "pipeline/match_drawing.h"
-#include "pipeline/match_quality.h"
-#include "pipeline/pair_matching.h"
 #include "geometry/angles.h"
 #include "hominglab/version.h"
 #include "parse.h"
+#include "pipeline/match_drawing.h"
+#include "pipeline/match_quality.h"
+#include "pipeline/pair_matching.h"
 #include "snapshot_lookup.h"
+#include "util/atomic_file.h"
 
 namespace hl::cli {
 

@@ -14,11 +14,11 @@
 #include "commands.h"
 #include "dataset/image_io.h"
 #include "dataset/load.h"
-#include "dataset/native_format.h"
 #include "eval/field_option_tables.h"
 #include "eval/field_report.h"
 #include "experiments/experiments.h"
 #include "parse.h"
+#include "util/atomic_file.h"
 
 namespace hl::cli {
 

@@ -1,6 +1,6 @@
 #include "dataset/image_io.h"
 
-#include "dataset/native_format.h"
+#include "util/atomic_file.h"
 
 #include <cmath>
 #include <fstream>

@@ -55,7 +55,4 @@ class NativeWriter {
   bool overwrite_ = false, committed_ = false;
 };
 
-// Writes `text` to `path` atomically (temporary file in the same folder, then rename).
-void writeFileAtomic(const std::filesystem::path& path, const std::string& text);
-
 }  // namespace hl

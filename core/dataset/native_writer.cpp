@@ -3,28 +3,14 @@
 #include <unistd.h>
 #include <fstream>
 
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/native_format.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
 
 namespace hl {
 
 namespace fs = std::filesystem;
-
-void writeFileAtomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + path.string());
-    }
-  }
-  fs::rename(tmp, path);  // atomic within one file system
-}
 
 namespace {
 

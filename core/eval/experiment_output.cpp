@@ -4,7 +4,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "dataset/native_format.h"
+#include "util/atomic_file.h"
 
 namespace hl {
 

@@ -1,7 +1,7 @@
 #pragma once
 // What an experiment produces: named text files (CSV, JSON, SVG) and a summary for the
 // terminal. Experiments compute everything first and write last, so a cancelled run writes
-// nothing; each file is written atomically (dataset/native_format.h writeFileAtomic).
+// nothing; each file is written atomically (util/atomic_file.h).
 //
 //   hl::ExperimentOutput out;
 //   out.files.push_back({"bon-fields.csv", csv});

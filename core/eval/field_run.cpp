@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dataset/image_io.h"
-#include "dataset/native_format.h"
+#include "util/atomic_file.h"
 
 namespace hl {
 

@@ -1,9 +1,10 @@
-# What every module uses and none owns: errors, CSV, YAML access, number text (number_format.h:
+# What every module uses and none owns: errors, atomic file writes, CSV, YAML access, number text (number_format.h:
 # the one fixed-decimals formatter), option tables, the random generators, statistics, the
 # SVG writer and the work journal.
 find_package(nlohmann_json REQUIRED)
 hominglab_add_library(hl_util
   SOURCES
+    atomic_file.cpp
     csv.cpp
     journal.cpp
     number_format.cpp
