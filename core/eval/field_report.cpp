@@ -113,7 +113,7 @@ double returnRatio(const VectorField& f, const std::vector<const FieldRow*>& sta
   return static_cast<double>(returned) / static_cast<double>(starts.size());
 }
 
-nlohmann::json optionalJson(const std::optional<double>& v, double scale = 1.0) {
+nlohmann::json scaledOrNull(const std::optional<double>& v, double scale = 1.0) {
   return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
 }
 
@@ -262,10 +262,10 @@ std::string fieldJson(const std::vector<FieldSummary>& sums, const Dataset& ds, 
                     {"method", s.method},
                     {"cells", s.cells},
                     {"failed", s.failed},
-                    {"aae_mean_deg", optionalJson(s.aae_mean, deg)},
-                    {"aae_median_deg", optionalJson(s.aae_median, deg)},
-                    {"aae_p90_deg", optionalJson(s.aae_p90, deg)},
-                    {"return_ratio", optionalJson(s.return_ratio)},
+                    {"aae_mean_deg", scaledOrNull(s.aae_mean, deg)},
+                    {"aae_median_deg", scaledOrNull(s.aae_median, deg)},
+                    {"aae_p90_deg", scaledOrNull(s.aae_p90, deg)},
+                    {"return_ratio", scaledOrNull(s.return_ratio)},
                     {"mean_method_ms", s.mean_method_seconds * 1000.0}});
   const nlohmann::json j{{"program", std::string("hominglab-cli ") + kVersion},
                          {"dataset", ds.root.string()},

@@ -19,4 +19,8 @@ nlohmann::ordered_json poseJson(const Pose& p) {
           {"pitch_deg", rad2deg(p.tilt.pitch)}};
 }
 
+nlohmann::ordered_json optionalJson(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
 }  // namespace hl

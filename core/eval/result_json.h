@@ -1,6 +1,6 @@
 #pragma once
 // JSON pieces every result writer shares, so each is written one way: a Summary's
-// statistics and a pose (metres and degrees).
+// statistics, a pose (metres and degrees), an optional number.
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -14,5 +14,7 @@ namespace hl {
 nlohmann::ordered_json summaryJson(const std::optional<Summary>& s);
 // {"x_m", "y_m", "heading_deg", "roll_deg", "pitch_deg"}.
 nlohmann::ordered_json poseJson(const Pose& p);
+// The value, or null.
+nlohmann::ordered_json optionalJson(const std::optional<double>& v);
 
 }  // namespace hl

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/angles.h"
+
 namespace hl {
 
 uint64_t splitmix64(uint64_t& state) {
@@ -98,7 +100,6 @@ double cosSeries(double x) { return series(kCos, x * x); }
 }  // namespace
 
 double detCos2Pi(double t) {
-  constexpr double kTwoPi = 6.28318530717958647692;
   double w = t - std::floor(t + 0.5);  // [-0.5, 0.5), exact
   w = std::fabs(w);                    // cos is even
   double sign = 1.0;

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/result_json.h"
 #include "experiments/experiment_options.h"
 #include "experiments/playback/playback_report.h"
 #include "experiments/playback/trial_option_rows.h"
@@ -50,8 +51,6 @@ std::optional<double> ratio(const std::optional<double>& num, const std::optiona
   if (!num || !den || !(*den > 0)) return std::nullopt;
   return *num / *den;
 }
-
-Json optionalJson(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 std::string ms(const std::optional<double>& v) { return v ? formatFixed(*v, 3) + " ms" : "-"; }
 

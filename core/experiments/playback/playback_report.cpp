@@ -22,8 +22,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json optionalJson(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
-
 const PaperCondition* paperOf(const TrialsSpec& s, const std::string& condition) {
   for (const auto& p : s.paper)
     if (p.condition == condition) return &p;
