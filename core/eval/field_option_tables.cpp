@@ -5,17 +5,14 @@
 #include "homing/registry.h"
 #include "util/csv.h"
 #include "util/option_builders.h"
-#include "util/yaml_util.h"
+#include "util/text_lists.h"
 
 namespace hl {
 
 namespace {
 
 std::string methodsText(const GridFieldOptions& o) {
-  if (o.methods == methodNames()) return "all";
-  std::string s;
-  for (const auto& m : o.methods) s += (s.empty() ? "" : ",") + m;
-  return s;
+  return o.methods == methodNames() ? "all" : joinItemList(o.methods);
 }
 
 void setMethods(GridFieldOptions& o, const std::string& text) {
@@ -23,17 +20,8 @@ void setMethods(GridFieldOptions& o, const std::string& text) {
     o.methods = methodNames();
     return;
   }
-  std::vector<std::string> names;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string name = trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (name.empty()) throw std::invalid_argument("empty method name in '" + text + "'");
-    methodInfo(name);  // throws naming the known methods
-    names.push_back(name);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  std::vector<std::string> names = parseItemList(text);
+  for (const std::string& name : names) methodInfo(name);  // throws naming the known methods
   o.methods = std::move(names);
 }
 
@@ -49,21 +37,6 @@ void setShard(GridFieldOptions& o, const std::string& text) {
     throw std::invalid_argument("expected K/N with 1 <= K <= N, got '" + text + "'");
   o.shard = static_cast<int>(*k - 1);
   o.shards = static_cast<int>(*n);
-}
-
-// An optional positive number ("" = unset) of ReturnRatioOptions.
-template <class Member>
-auto optionalReal(Member member) {
-  return std::pair{[member](const ReturnRatioOptions& o) {
-                     const auto& v = member(o);
-                     return v ? formatNumber(*v) : std::string();
-                   },
-                   [member](ReturnRatioOptions& o, const std::string& text) {
-                     if (text.empty()) return member(o).reset();
-                     const auto v = parseNumber(text);
-                     if (!v || !(*v > 0)) throw std::invalid_argument("expected a positive number, got '" + text + "'");
-                     member(o) = *v;
-                   }};
 }
 
 }  // namespace
@@ -89,18 +62,16 @@ const OptionTable<ReturnRatioOptions>& returnRatioOptionTable() {
   static const OptionTable<ReturnRatioOptions> table = [] {
     OptionTable<ReturnRatioOptions> t;
     OptionTableBuilder<ReturnRatioOptions> b(t, "return_ratio");
-    const auto [sf, sp] = optionalReal(HL_OPTION(o.step));
-    b.textAs("step_m", sf, sp,
-             {.help = "step of the simulated walk along the field (empty: the smaller grid spacing)",
-              .source = "HomingLab",
-              .flag = "--rr-step",
-              .unit = "m"});
-    const auto [rf, rp] = optionalReal(HL_OPTION(o.radius));
-    b.textAs("radius_m", rf, rp,
-             {.help = "home is reached within this distance (empty: 1.5 smaller grid spacings)",
-              .source = "HomingLab",
-              .flag = "--rr-radius",
-              .unit = "m"});
+    b.optionalPositive("step_m", HL_OPTION(o.step),
+                       {.help = "step of the simulated walk along the field (empty: the smaller grid spacing)",
+                        .source = "HomingLab",
+                        .flag = "--rr-step",
+                        .unit = "m"});
+    b.optionalPositive("radius_m", HL_OPTION(o.radius),
+                       {.help = "home is reached within this distance (empty: 1.5 smaller grid spacings)",
+                        .source = "HomingLab",
+                        .flag = "--rr-radius",
+                        .unit = "m"});
     b.textAs(
         "max_steps",
         [](const ReturnRatioOptions& o) { return o.max_steps ? std::to_string(*o.max_steps) : std::string(); },

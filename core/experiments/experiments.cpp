@@ -65,27 +65,6 @@ bool ExperimentArgs::flag(const std::string& name) const {
   throw std::invalid_argument("--" + name + ": '" + t + "' is not true or false");
 }
 
-std::vector<std::string> parseItemList(const std::string& t) {
-  std::vector<std::string> out;
-  if (trim(t).empty()) return out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = t.find(',', start);
-    const std::string item = trim(t.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (item.empty()) throw std::invalid_argument("empty item in '" + t + "'");
-    out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-std::string joinItemList(const std::vector<std::string>& items) {
-  std::string s;
-  for (const auto& x : items) s += (s.empty() ? "" : ",") + x;
-  return s;
-}
-
 std::vector<std::string> ExperimentArgs::list(const std::string& name) const {
   try {
     return parseItemList(text(name));

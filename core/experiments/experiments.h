@@ -31,6 +31,7 @@
 #include "eval/experiment_output.h"
 #include "jobs/progress.h"
 #include "util/option_table.h"
+#include "util/text_lists.h"  // parseItemList: ExperimentArgs::list
 
 namespace hl {
 
@@ -65,11 +66,6 @@ struct Experiment {
   std::function<ExperimentOutput(const ExperimentArgs&, const std::vector<std::string>& rows)> report;
   bool byUnits() const { return static_cast<bool>(units); }
 };
-
-// "a, b,c" -> {"a", "b", "c"} (spaces trimmed; an empty text gives none); throws
-// std::invalid_argument for an empty item. joinItemList writes "a,b,c".
-std::vector<std::string> parseItemList(const std::string& text);
-std::string joinItemList(const std::vector<std::string>& items);
 
 const std::vector<Experiment>& experiments();
 const Experiment* findExperiment(const std::string& name);

@@ -7,8 +7,8 @@
 
 #include "sim/views.h"
 #include "sim/world.h"
-#include "util/csv.h"
 #include "util/option_builders.h"
+#include "util/text_lists.h"
 #include "util/yaml_util.h"
 
 namespace hl {
@@ -17,61 +17,23 @@ namespace {
 
 const std::vector<std::string> kViews{"strip", "pano", "rgbd", "omni"};
 
-// "WxH" (or "NXxNY") with both in [1, 16384].
-std::pair<int, int> sizeOf(const std::string& text) {
-  const size_t x = text.find('x');
-  const auto a = x == std::string::npos ? std::nullopt : parseInteger(text.substr(0, x));
-  const auto b = x == std::string::npos ? std::nullopt : parseInteger(text.substr(x + 1));
-  if (!a || !b || *a < 1 || *b < 1 || *a > 16384 || *b > 16384)
-    throw std::invalid_argument("'" + text + "' is not a size like 320x240");
-  return {static_cast<int>(*a), static_cast<int>(*b)};
-}
-
-std::vector<double> numbersOf(const std::string& text, size_t min, size_t max, const std::string& what) {
-  std::vector<double> v;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    const auto d =
-        parseNumber(trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (!d) break;
-    v.push_back(*d);
-    if (comma == std::string::npos) {
-      if (v.size() >= min && v.size() <= max) return v;
-      break;
-    }
-    start = comma + 1;
-  }
-  throw std::invalid_argument("expected " + what + ", got '" + text + "'");
-}
-
 template <class W, class H>
 auto sizeText(W width, H height) {
-  return std::pair{
-      [width, height](const SimulationOptions& o) {
-        return std::to_string(width(o)) + "x" + std::to_string(height(o));
-      },
-      [width, height](SimulationOptions& o, const std::string& text) { std::tie(width(o), height(o)) = sizeOf(text); }};
+  return std::pair{[width, height](const SimulationOptions& o) {
+                     return std::to_string(width(o)) + "x" + std::to_string(height(o));
+                   },
+                   [width, height](SimulationOptions& o, const std::string& text) {
+                     std::tie(width(o), height(o)) = parseSizeText(text, 1, 16384);
+                   }};
 }
 
-std::string viewsText(const SimulationOptions& o) {
-  std::string s;
-  for (const auto& v : o.views) s += (s.empty() ? "" : ",") + v;
-  return s;
-}
+std::string viewsText(const SimulationOptions& o) { return joinItemList(o.views); }
 
 void setViews(SimulationOptions& o, const std::string& text) {
-  std::vector<std::string> views;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    const std::string v = trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+  std::vector<std::string> views = parseItemList(text);
+  for (const std::string& v : views)
     if (std::find(kViews.begin(), kViews.end(), v) == kViews.end())
       throw std::invalid_argument("unknown view '" + v + "' (strip, pano, rgbd, omni)");
-    views.push_back(v);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
   o.views = std::move(views);
 }
 
@@ -102,7 +64,7 @@ const OptionTable<SimulationOptions>& simulationOptionTable() {
         },
         [](SimulationOptions& o, const std::string& text) {
           if (text.empty()) return o.grid.reset();
-          o.grid = sizeOf(text);
+          o.grid = parseSizeText(text, 1, 16384);
         },
         {.help = "grid of NXxNY cells (empty: none, or the world's own grid when no other layout is given)",
          .flag = "--grid"});
@@ -113,7 +75,7 @@ const OptionTable<SimulationOptions>& simulationOptionTable() {
         },
         [](SimulationOptions& o, const std::string& text) {
           if (text.empty()) return o.origin.reset();
-          const auto v = numbersOf(text, 2, 2, "X,Y in m");
+          const auto v = parseNumberList(text, 2, 2, "X,Y in m");
           o.origin = std::pair{v[0], v[1]};
         },
         {.help = "grid cell (0,0) position X,Y (empty: the grid centred in the open area)",
@@ -126,7 +88,7 @@ const OptionTable<SimulationOptions>& simulationOptionTable() {
                                             : formatNumber(o.spacing_x) + "," + formatNumber(o.spacing_y);
         },
         [](SimulationOptions& o, const std::string& text) {
-          const auto v = numbersOf(text, 1, 2, "DX[,DY] in m");
+          const auto v = parseNumberList(text, 1, 2, "DX[,DY] in m");
           if (!(v[0] > 0) || !(v.back() > 0)) throw std::invalid_argument("must be positive, got '" + text + "'");
           o.spacing_x = v[0];
           o.spacing_y = v.back();

@@ -13,6 +13,7 @@ hominglab_add_library(hl_util
     random.cpp
     statistics.cpp
     svg.cpp
+    text_lists.cpp
     yaml_util.cpp
   DEPS hl_geometry yaml-cpp nlohmann_json::nlohmann_json)
 # No fused multiply-add contraction: the random numbers stay bit-identical on platforms whose

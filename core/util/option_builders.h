@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "util/csv.h"
 #include "util/option_table.h"
 
 // An accessor of one member: [](auto& o) -> auto& { return o.member; }.
@@ -90,6 +91,23 @@ class OptionTableBuilder {
       ref(o) = std::get<bool>(v);
     };
     return f;
+  }
+  // An optional positive double member as text: "" = unset (the data decides), else a number > 0.
+  template <class Ref>
+  OptionField<T>& optionalPositive(const std::string& key, Ref ref, OptionDoc doc = {}) {
+    return textAs(
+        key,
+        [ref](const T& o) {
+          const auto& v = ref(o);
+          return v ? formatOptionValue(OptionSpec{}, OptionValue(*v)) : std::string();
+        },
+        [ref](T& o, const std::string& text) {
+          if (text.empty()) return ref(o).reset();
+          const auto v = parseNumber(text);
+          if (!v || !(*v > 0)) throw std::invalid_argument("expected a positive number, got '" + text + "'");
+          ref(o) = *v;
+        },
+        std::move(doc));
   }
   // A Flag stored in another form (e.g. inverted): `get` returns it, `put` stores it.
   template <class Get, class Put>

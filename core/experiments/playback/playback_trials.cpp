@@ -295,13 +295,4 @@ PlaybackRun trackRun(const TrialRow& r) {
   return run;
 }
 
-std::pair<int, int> parseViewSizeText(const std::string& t) {
-  const size_t x = t.find('x');
-  const auto w = x == std::string::npos ? std::nullopt : parseInteger(t.substr(0, x));
-  const auto h = x == std::string::npos ? std::nullopt : parseInteger(t.substr(x + 1));
-  if (!w || !h || *w < 16 || *h < 16 || *w > 4096 || *h > 4096)
-    throw std::invalid_argument("'" + t + "' is not WIDTHxHEIGHT with sizes in [16, 4096]");
-  return {static_cast<int>(*w), static_cast<int>(*h)};
-}
-
 }  // namespace hl

@@ -130,7 +130,4 @@ std::vector<TrialRow> parseTrialRows(const std::vector<std::string>& unit_texts)
 // and collision flags.
 PlaybackRun trackRun(const TrialRow& r);
 
-// "WxH" as two sizes in [16, 4096]; throws std::invalid_argument saying what is wrong.
-std::pair<int, int> parseViewSizeText(const std::string& text);
-
 }  // namespace hl

@@ -13,6 +13,7 @@
 #include "features/extractor.h"
 #include "homing/preset.h"
 #include "util/option_builders.h"
+#include "util/text_lists.h"
 
 namespace hl {
 
@@ -28,7 +29,7 @@ void addTrialOptionRows(OptionTableBuilder<T>& b, Base base, const std::string& 
       "view-size",
       [base](const T& o) { return std::to_string(base(o).view_width) + "x" + std::to_string(base(o).view_height); },
       [base](T& o, const std::string& text) {
-        const auto [w, h] = parseViewSizeText(text);
+        const auto [w, h] = parseSizeText(text, 16, 4096);
         base(o).view_width = w;
         base(o).view_height = h;
       },
