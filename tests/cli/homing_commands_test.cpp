@@ -2,7 +2,9 @@
 // the feature-quality sweep of `bench features`.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -29,19 +31,40 @@ TEST(HomeCommand, EveryMethodWithErrorsAgainstTruth) {
   EXPECT_GT(j["matches"]["kept"].get<int>(), 20);
   EXPECT_NEAR(j["truth"]["direction_deg"].get<double>(), 0.0, 1e-9);  // home lies straight ahead (+x)
   EXPECT_NEAR(j["truth"]["distance_m"].get<double>(), 1.0, 1e-9);
+  // Errors against the truth measured (cli_homing_test, 362 kept matches, 2026-12-17): direction
+  // and heading change in degrees, distance in m, -1 where the method reports none. Margins
+  // 0.2 deg, 0.1 deg and 0.02 m, so that a bias of a few tenths of a degree fails.
+  struct Measured {
+    double direction, heading, distance;
+  };
+  const std::map<std::string, Measured> measured = {
+      {"hsv", {0.746, 0.746, 0.510}},      {"rhsv", {0.746, 0.746, 0.510}},
+      {"argyros", {2.185, -1, -1}},        {"goedeme-ransac", {0.218, 0.012, -1}},
+      {"goedeme-ekf", {0.218, 0.012, -1}}, {"alv", {0.956, 0, -1}},
+      {"predsearch", {1.0, 0, -1}},        {"grad-aw", {0.492, 0, -1}},
+      {"grad-nw", {0.303, 0, -1}},         {"grad-kw", {0.489, 0, -1}},
+      {"rigid", {0.075, 0.003, 0.0003}},
+  };
   for (const auto& m : j["methods"]) {
-    SCOPED_TRACE(m["method"].get<std::string>());
+    const std::string name = m["method"].get<std::string>();
+    SCOPED_TRACE(name);
     EXPECT_GE(m["seconds"].get<double>(), 0.0);
-    if (m["status"] == "ok") {
-      ASSERT_TRUE(m.contains("error"));
-      EXPECT_LE(m["error"]["direction_deg"].get<double>(), 180.0);
+    EXPECT_EQ(m["status"], "ok") << m["reason"];
+    ASSERT_TRUE(m.contains("error"));
+    ASSERT_TRUE(measured.contains(name)) << "no measured errors for this method";
+    const Measured& e = measured.at(name);
+    const auto& err = m["error"];
+    EXPECT_LT(err["direction_deg"].get<double>(), e.direction + 0.2);
+    for (const auto& [key, value, margin] :
+         {std::tuple{"heading_change_deg", e.heading, 0.1}, std::tuple{"distance_m", e.distance, 0.02}}) {
+      if (value < 0) {
+        EXPECT_TRUE(err[key].is_null()) << key;
+      } else {
+        ASSERT_TRUE(err[key].is_number()) << key;
+        EXPECT_LT(err[key].get<double>(), value + margin) << key;
+      }
     }
   }
-  // The structure-based baseline is accurate on this pair.
-  for (const auto& m : j["methods"])
-    if (m["method"] == "rigid") {
-      EXPECT_LT(m["error"]["direction_deg"].get<double>(), 5.0);
-    }
 }
 
 TEST(HomeCommand, TableAndAllPairs) {

@@ -4,7 +4,9 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "homing/goal_ekf.h"
 #include "homing/goedeme_ekf.h"
@@ -134,34 +136,116 @@ TEST(LocalMapEkf, ConvergesToTheTruthAndItsCovarianceShrinks) {
       "[ measured ] local map EKF, 80 steps: feature distance error %.1f%% -> %.1f%%, distance variance sum "
       "%.3f -> %.4f, pose error %.3f m\n",
       100 * r.rel_err_before, 100 * r.rel_err_after, r.trace_before, r.trace_after, r.pose_err);
-  EXPECT_LT(r.rel_err_after, r.rel_err_before / 3);
-  EXPECT_LT(r.trace_after, r.trace_before / 10);
-  EXPECT_LT(r.pose_err, 0.05);
+  // Measured 17.7 % -> 0.90 %, 15.7 -> 0.0817 and 0.0161 m (homing_test, seed 1, 2026-12-17);
+  // margins of about 10 % (5 % on the variance, two-sided: overconfidence fails too).
+  EXPECT_LT(r.rel_err_after, 0.01);
+  EXPECT_NEAR(r.trace_after, 0.0817, 0.004);
+  EXPECT_LT(r.pose_err, 0.018);
 }
 
-TEST(LocalMapEkf, IsConsistentByNeesAndStaysSoAfterDroppingFeatures) {
-  const int runs = 60;
-  double sum = 0, sum_drop = 0, dof = 0, dof_drop = 0;
-  for (int k = 0; k < runs; ++k) {
-    const MapRun a = simulate(100 + static_cast<std::uint64_t>(k), {});
-    const MapRun b = simulate(100 + static_cast<std::uint64_t>(k), {3, 7, 9});
-    sum += a.nees / runs;
-    dof = a.dof;
-    sum_drop += b.nees_after_drop / runs;
-    dof_drop = b.dof_after_drop;
+// P(a, x), the regularised lower incomplete gamma function: its series below a + 1, else
+// Lentz's continued fraction for 1 - P (Numerical Recipes 6.2).
+double gammaP(double a, double x) {
+  if (x <= 0) return 0;
+  const double front = std::exp(-x + a * std::log(x) - std::lgamma(a));
+  if (x < a + 1) {
+    double term = 1 / a, sum = term;
+    for (int n = 1; n < 100000 && term > sum * 1e-17; ++n) sum += (term *= x / (a + n));
+    return sum * front;
   }
-  // Mean of `runs` chi-square(dof) values: 95 % of such means lie within about
-  // dof +- 2 sqrt(2 dof / runs); the EKF's linearisation is allowed a little more.
+  double b = x + 1 - a, c = 1e300, d = 1 / b, h = d;
+  for (int n = 1; n < 100000; ++n) {
+    const double an = -n * (n - a);
+    b += 2;
+    d = 1 / (an * d + b);
+    c = b + an / c;
+    h *= c * d;
+    if (std::abs(c * d - 1) < 1e-16) break;
+  }
+  return 1 - h * front;
+}
+
+// The p quantile of chi-square(k), by bisection.
+double chiSquareQuantile(double p, double k) {
+  double lo = 0, hi = k + 40 * std::sqrt(2 * k) + 40;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (gammaP(k / 2, mid / 2) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The band holding 95 % of the means of `runs` independent chi-square(dof) values (their
+// sum is chi-square(runs * dof)): where a consistent filter's mean NEES lies.
+std::pair<double, double> meanNeesBand(int runs, int dof) {
+  const double k = static_cast<double>(runs) * dof;
+  return {chiSquareQuantile(0.025, k) / runs, chiSquareQuantile(0.975, k) / runs};
+}
+
+TEST(ChiSquare, QuantilesMatchClosedForms) {
+  for (double p : {0.025, 0.5, 0.975}) EXPECT_NEAR(chiSquareQuantile(p, 2), -2 * std::log(1 - p), 1e-12) << p;
+  EXPECT_NEAR(chiSquareQuantile(0.95, 1), 3.841458820694124, 1e-12);  // 1.959964^2
+  // Large k: the Wilson-Hilferty approximation holds to about 1e-5 relative.
+  const double k = 8100, z = 1.959963984540054;
+  EXPECT_NEAR(chiSquareQuantile(0.975, k) / (k * std::pow(1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k)), 3)), 1, 1e-5);
+}
+
+// Mean NEES of runs with seeds 100 ... 100 + runs - 1 (independent: one NEES per run), at
+// step 80 without dropping and after dropping features 3, 7 and 9 at step 40.
+struct MeanNees {
+  double all = 0, dropped = 0;
+  int dof = 0, dof_dropped = 0;
+};
+
+MeanNees meanNees(int runs, double rel_sigma) {
+  MeanNees m;
+  for (int k = 0; k < runs; ++k) {
+    const MapRun a = simulate(100 + static_cast<std::uint64_t>(k), {}, rel_sigma);
+    const MapRun b = simulate(100 + static_cast<std::uint64_t>(k), {3, 7, 9}, rel_sigma);
+    m.all += a.nees / runs;
+    m.dof = a.dof;
+    m.dropped += b.nees_after_drop / runs;
+    m.dof_dropped = b.dof_after_drop;
+  }
+  return m;
+}
+
+constexpr int kNeesRuns = 300;
+
+TEST(LocalMapEkf, IsConsistentByNeesAndStaysSoAfterDroppingFeatures) {
+  // With 1 % prior distance errors the linearisation errors are negligible: the mean NEES
+  // lies in the band of a consistent filter.
+  const MeanNees m = meanNees(kNeesRuns, 0.01);
+  const auto [lo, hi] = meanNeesBand(kNeesRuns, m.dof);
+  const auto [lo_d, hi_d] = meanNeesBand(kNeesRuns, m.dof_dropped);
   std::printf(
-      "[ measured ] mean NEES over %d runs: %.1f (dof %.0f, 95%% band %.1f..%.1f); after dropping 3 "
-      "features: %.1f (dof %.0f)\n",
-      runs, sum, dof, dof - 2 * std::sqrt(2 * dof / runs), dof + 2 * std::sqrt(2 * dof / runs), sum_drop, dof_drop);
-  EXPECT_EQ(dof, 4 + 2 * 12 - 1);  // the scale distance has zero variance
-  EXPECT_EQ(dof_drop, dof - 6);
-  EXPECT_GT(sum / dof, 0.7);
-  EXPECT_LT(sum / dof, 1.4);
-  EXPECT_GT(sum_drop / dof_drop, 0.7);
-  EXPECT_LT(sum_drop / dof_drop, 1.4);
+      "[ measured ] 1%% prior distance error: mean NEES over %d runs %.2f (dof %d, 95%% band %.2f..%.2f); after "
+      "dropping 3 features %.2f (dof %d, band %.2f..%.2f)\n",
+      kNeesRuns, m.all, m.dof, lo, hi, m.dropped, m.dof_dropped, lo_d, hi_d);
+  EXPECT_EQ(m.dof, 4 + 2 * 12 - 1);  // the scale distance has zero variance
+  EXPECT_EQ(m.dof_dropped, m.dof - 6);
+  EXPECT_GT(m.all, lo);
+  EXPECT_LT(m.all, hi);
+  EXPECT_GT(m.dropped, lo_d);
+  EXPECT_LT(m.dropped, hi_d);
+}
+
+TEST(LocalMapEkf, TenPercentPriorDistanceErrorsMakeItSlightlyOverconfident) {
+  // The linearisation error starts to show: the mean NEES is 2-3 % above its dof (3,000 runs:
+  // 27.59 and 21.40, above the bands 26.74..27.26 and 20.77..21.23; 1 % errors: 26.83, 20.85).
+  const MeanNees m = meanNees(kNeesRuns, 0.1);
+  const auto [lo, hi] = meanNeesBand(kNeesRuns, m.dof);
+  const auto [lo_d, hi_d] = meanNeesBand(kNeesRuns, m.dof_dropped);
+  std::printf(
+      "[ measured ] 10%% prior distance error: mean NEES over %d runs %.2f (dof %d, 95%% band %.2f..%.2f); after "
+      "dropping 3 features %.2f (dof %d, band %.2f..%.2f)\n",
+      kNeesRuns, m.all, m.dof, lo, hi, m.dropped, m.dof_dropped, lo_d, hi_d);
+  EXPECT_GT(m.all, lo);  // not underconfident
+  EXPECT_GT(m.dropped, lo_d);
+  // Measured 1.032 and 1.024 times the dof (homing_test, 2026-12-17); margin for compiler and
+  // libm differences (bearing noise 10 % below the truth in the filter gives 1.25).
+  EXPECT_LT(m.all / m.dof, 1.05);
+  EXPECT_LT(m.dropped / m.dof_dropped, 1.04);
 }
 
 TEST(LocalMapEkf, LargePriorDistanceErrorsMakeThePlainEkfOverconfident) {
@@ -178,8 +262,9 @@ TEST(LocalMapEkf, LargePriorDistanceErrorsMakeThePlainEkfOverconfident) {
   }
   std::printf("[ measured ] 20%% prior distance error: mean NEES plain EKF %.0f, iterated EKF %.0f (dof %.0f)\n", plain,
               iterated, dof);
-  EXPECT_GT(plain / dof, 3.0);
-  EXPECT_LT(iterated, plain / 3);
+  // Measured 24.3 and 1.92 times the dof (homing_test, 2026-12-17); margins of about 5 %.
+  EXPECT_GT(plain / dof, 23.0);
+  EXPECT_LT(iterated / dof, 2.0);
 }
 
 TEST(LocalMapEkf, DroppingRemovesRowsAndColumnsAndKeepsTheRest) {
@@ -250,9 +335,11 @@ TEST(GoalEkf, RecoversTheGoalFromItsBearingsWithoutCountingThemTwice) {
   Eigen::Matrix3d P0 = Eigen::Vector3d(0.3 * 0.3, 0.1 * 0.1, 0.1 * 0.1).asDiagonal();
   g.initialize({goal(0) * 1.2, goal(1) + deg2rad(5), goal(2) - deg2rad(5)}, P0);
   g.refine(map, z);
-  EXPECT_LT((g.state() - goal).norm(), 1e-2);  // the prior still pulls a little (MAP estimate)
-  EXPECT_NEAR(g.position().x(), 2.0, 1e-2);
-  for (int i = 0; i < 3; ++i) EXPECT_LT(g.covariance()(i, i), P0(i, i) / 10);
+  // Measured 0.0044, 5.0e-4 and variances at most P0 / 38 (homing_test, 2026-12-17); margins
+  // of about 15 %. The prior still pulls a little (MAP estimate).
+  EXPECT_LT((g.state() - goal).norm(), 0.005);
+  EXPECT_NEAR(g.position().x(), 2.0, 6e-4);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(g.covariance()(i, i), P0(i, i) / 30);
   const Eigen::Vector3d once = g.state();
   const Eigen::Matrix3d P1 = g.covariance();
   g.refine(map, z);  // the same measurement again: same answer, no false confidence
@@ -319,9 +406,13 @@ TEST(GoedemeTracker, TrackingRefinesTheHomingVectorAlongTheWay) {
       "[ measured ] goedeme tracker, 0.2 deg noise: initial direction error %.2f deg; after 40 frames "
       "%.2f deg, relative distance error %.3f, heading error %.2f deg\n",
       err0, err, rel, head);
-  EXPECT_LT(err, 3.0);
-  EXPECT_LT(rel, 0.08);
-  EXPECT_LT(head, 3.0);
+  // Measured 0.41 -> 0.149 deg, 0.0027 and 0.069 deg (homing_test, seeds 30-39, 2026-12-17);
+  // margins of about 10 %.
+  EXPECT_LT(err0, 0.45);
+  EXPECT_LT(err, 0.5 * err0);  // tracking improves on the initial (RANSAC) vector
+  EXPECT_LT(err, 0.165);
+  EXPECT_LT(rel, 0.003);
+  EXPECT_LT(head, 0.076);
 }
 
 TEST(GoedemeTracker, LostFeaturesAreDroppedAndTheMethodWrapsTheTracker) {

@@ -79,7 +79,7 @@ TEST(GoedemeRansac, DegradesGracefullyWithNoise) {
   }
   std::printf("[ measured ] goedeme-ransac, 0.2 deg bearing and elevation noise: mean direction error %.2f deg\n",
               sum / n);
-  EXPECT_LT(sum / n, 10.0);
+  EXPECT_LT(sum / n, 0.56);  // measured 0.506 deg (homing_test, seed 4, 2026-12-17); margin about 10 %
 }
 
 TEST(GoedemeRansac, FeaturesAtCameraHeightHaveNoDistanceRatio) {
@@ -112,7 +112,7 @@ TEST(Argyros, SampledPairsAreDeterministicAndCloseToAllPairs) {
   const HomingVector s1 = ArgyrosMethod(few).compute(p.input), s2 = ArgyrosMethod(few).compute(p.input);
   ASSERT_TRUE(all.ok() && s1.ok());
   EXPECT_EQ(s1.direction, s2.direction);
-  EXPECT_LT(test::directionErrorDeg(all, p.truth), 0.1);
+  EXPECT_LT(test::directionErrorDeg(all, p.truth), 0.013);  // measured 0.0106 deg (homing_test, 2026-12-17)
   EXPECT_LT(test::angleErrorDeg(s1.direction, all.direction), 3.0);
   few.seed = 99;
   EXPECT_NE(ArgyrosMethod(few).compute(p.input).direction, s1.direction);
@@ -128,7 +128,7 @@ TEST(Argyros, NeedsNoCompassAndIgnoresTheCurrentHeading) {
     p.input.current_compass.reset();
     const HomingVector v = ArgyrosMethod().compute(p.input);
     ASSERT_TRUE(v.ok());
-    EXPECT_LT(test::directionErrorDeg(v, p.truth), 0.1) << h;
+    EXPECT_LT(test::directionErrorDeg(v, p.truth), 0.016) << h;  // measured at most 0.0134 deg (2026-12-17)
   }
 }
 

@@ -50,10 +50,12 @@ TEST(Hsv, SignTestAppliedMotionReducesHeadingAndPositionError) {
       "[ measured ] one HSV step over %d starts: heading better %d, position better %d; "
       "printed sign: heading worse %d, position worse %d\n",
       trials, heading_better, position_better, flipped_heading_worse, flipped_position_worse);
-  EXPECT_GE(heading_better, trials * 95 / 100);
-  EXPECT_GE(position_better, trials * 90 / 100);
-  EXPECT_GE(flipped_heading_worse, trials * 95 / 100);
-  EXPECT_GE(flipped_position_worse, trials * 90 / 100);
+  // Measured 198, 200, 199 and 186 of 200 (homing_test, seed 21, 2026-12-17); margin one trial
+  // for compiler and libm differences (the README quotes the 199).
+  EXPECT_GE(heading_better, 197);
+  EXPECT_GE(position_better, 199);
+  EXPECT_GE(flipped_heading_worse, 198);
+  EXPECT_GE(flipped_position_worse, 185);
 }
 
 // Runs Algorithm 1 from `start`; returns the final pose.
@@ -72,15 +74,21 @@ TEST(Hsv, LoopConvergesWhenHomeIsAheadOrBehindAndStallsOnLateralOffsets) {
   tight.tol = deg2rad(0.5);
   tight.dtol = 0.01;
   const HsvMethod hsv(tight);
-  for (const Pose& start : {pose(-2, 0, 25), pose(1.8, 0, -40), pose(-1, 0, 60)}) {
+  // Driving along a still slightly wrong heading leaves a small lateral offset that HSV cannot
+  // remove (see below). Final errors measured (homing_test, 2026-12-17); margins of about 10 %.
+  struct Case {
+    Pose start;
+    double error_m, heading_deg;
+  };
+  for (const auto& [start, error_m, heading_deg] :
+       {Case{pose(-2, 0, 25), 0.0485, 0.134}, Case{pose(1.8, 0, -40), 0.0899, 0.269},
+        Case{pose(-1, 0, 60), 0.0497, 0.138}}) {
     int steps = 0;
     const Pose end = runLoop(hsv, lm, start, 60, &steps);
     std::printf("[ measured ] HSV loop from (%.1f, %.1f, %.0f deg): %d steps, final error %.3f m, %.2f deg\n", start.x,
                 start.y, rad2deg(start.heading), steps, test::positionError(end, kHome), headingErrorDeg(end));
-    // Driving along a still slightly wrong heading leaves a small lateral offset that HSV
-    // cannot remove (see below): within 10 % of the start distance.
-    EXPECT_LT(test::positionError(end, kHome), 0.1 * test::positionError(start, kHome));
-    EXPECT_LT(headingErrorDeg(end), 1.0);
+    EXPECT_LT(test::positionError(end, kHome), error_m + 0.005);
+    EXPECT_LT(headingErrorDeg(end), heading_deg + 0.02);
   }
   // Documented limitation (not a bug of this code): d of eq. 4 only measures the offset along
   // the robot's x axis, and a = 0, d = 0 leave a curve of equilibria, so from a purely lateral
@@ -162,7 +170,7 @@ TEST(Hsv, MotionDrivesBackwardsWhenHomeIsBehind) {
   const HsvMethod hsv;
   const HomingVector v = hsvAt(hsv, lm, pose(1.5, 0, 0));  // home 1.5 m behind
   ASSERT_TRUE(v.ok());
-  EXPECT_NEAR(test::angleErrorDeg(v.direction, kPi), 0.0, 1.0);
+  EXPECT_NEAR(test::angleErrorDeg(v.direction, kPi), 0.0, 0.15);  // measured 0.132 deg (homing_test, 2026-12-17)
   const HsvMotion m = hsvMotion(v, hsv.options());
   EXPECT_LT(m.forward, 0.0);
   EXPECT_NEAR(m.forward, -0.9 * *v.distance, 1e-12);

@@ -2,6 +2,7 @@
 // below its documented bias (docs/algorithms.md "Every method"). Measured figures are printed.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <map>
 
@@ -84,13 +85,14 @@ TEST(PerfectData, BearingOnlyMethodsAreExactWithinTheirBiasOnIsotropicLandmarks)
   // The equal distance assumption (Schroeter & Newman 2008 methods) and Argyros' implicit isotropy then hold
   // to first order in the displacement.
   const auto ring = ringLandmarks(72, {0, 0}, 10.0, 0.0, 3.0, 5);
+  // Worst errors measured (homing_test, 2026-12-17) in the comments; bounds a little above.
   const std::map<std::string, double> bound = {
-      {"alv", 0.01},        // exact by symmetry
-      {"grad-aw", 0.01},    // exact by symmetry
-      {"grad-kw", 0.1},     // kernel weights: second-order effects
-      {"grad-nw", 3.0},     // sign weights: each landmark counts fully, so the 5 deg spacing quantises
-      {"predsearch", 0.6},  // 1 degree search grid: <= 0.5 deg, plus EDA
-      {"argyros", 0.1},
+      {"alv", 1e-9},        // exact by symmetry (6e-14)
+      {"grad-aw", 1e-9},    // exact by symmetry (6e-14)
+      {"grad-kw", 0.008},   // kernel weights: second-order effects (0.0066)
+      {"grad-nw", 2.2},     // sign weights: each landmark counts fully, so the 5 deg spacing quantises (2.076)
+      {"predsearch", 0.5},  // 1 degree search grid: <= 0.5 deg, plus EDA (0.458)
+      {"argyros", 0.035},   // (0.0289)
   };
   for (const auto& [m, b] : bound) {
     const Stats s = directionErrors(m, ring, nearPoses(), panoramaWithDepth());
@@ -103,12 +105,26 @@ TEST(PerfectData, BearingOnlyMethodsAreBiasedButHomewardOnTheBearingOnlyPapersLa
   // Schroeter & Newman 2008 layout (25 landmarks, 5-20 m): the equal distance / isotropy assumptions fail,
   // directions are biased (documented), yet every vector still points homeward (< 90 deg),
   // which is what makes the fields convex (Schroeter & Newman 2008 section 4.2).
-  for (int layout = 0; layout < 4; ++layout) {
-    const auto lm = randomLandmarks(25, {0, 0}, 5.0, 20.0, 0.0, 3.0, 100 + static_cast<std::uint64_t>(layout));
-    for (const char* m : {"alv", "grad-aw", "grad-nw", "grad-kw", "predsearch", "argyros"}) {
+  // Worst and mean error per layout (seeds 100-103), measured (homing_test, 2026-12-17); margins
+  // 0.5 and 0.25 deg for compiler and libm differences, so that a bias of a few degrees fails.
+  struct Measured {
+    std::array<double, 4> worst, mean;
+  };
+  const std::vector<std::pair<const char*, Measured>> measured = {
+      {"alv", {{13.562, 17.848, 16.634, 5.087}, {7.102, 9.080, 9.785, 2.785}}},
+      {"grad-aw", {{12.258, 19.411, 19.540, 6.306}, {5.797, 8.666, 10.370, 3.245}}},
+      {"grad-nw", {{17.332, 22.266, 22.385, 17.539}, {6.615, 10.485, 12.861, 8.584}}},
+      {"grad-kw", {{13.022, 18.044, 22.435, 13.621}, {5.731, 8.699, 12.018, 6.372}}},
+      {"predsearch", {{11.977, 18.599, 18.225, 5.791}, {5.751, 8.142, 9.590, 2.966}}},
+      {"argyros", {{10.837, 13.189, 9.990, 4.534}, {5.722, 4.396, 6.043, 2.103}}},
+  };
+  for (size_t layout = 0; layout < 4; ++layout) {
+    const auto lm = randomLandmarks(25, {0, 0}, 5.0, 20.0, 0.0, 3.0, 100 + layout);
+    for (const auto& [m, e] : measured) {
       const Stats s = directionErrors(m, lm, farPoses(), panoramaWithDepth());
       EXPECT_EQ(s.failed, 0) << m;
-      EXPECT_LT(s.worst, 90.0) << m << " layout " << layout;
+      EXPECT_LT(s.worst, e.worst[layout] + 0.5) << m << " layout " << layout;
+      EXPECT_LT(s.mean(), e.mean[layout] + 0.25) << m << " layout " << layout;
     }
   }
 }

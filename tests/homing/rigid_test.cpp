@@ -153,9 +153,10 @@ TEST(Rigid, RangeNoiseAlongTheRaysDoesNotSetTheHeading) {
     }
   std::printf("[ measured ] rigid direction median %.2f deg, heading median %.2f deg; isotropic %.2f / %.2f deg\n",
               median(dir), median(head), median(dir_iso), median(head_iso));
-  // Measured 0.06 and 0.5 deg (isotropic: 0.64 and 4.2 deg); bounds with 4x margin.
-  EXPECT_LT(median(head), 0.3);
-  EXPECT_LT(median(dir), 2.0);
+  // Measured 0.0563 and 0.502 deg (homing_test, 2026-12-17; isotropic: 0.64 and 4.2 deg); margins
+  // of about 12 %.
+  EXPECT_LT(median(head), 0.063);
+  EXPECT_LT(median(dir), 0.56);
   EXPECT_LT(median(head), 0.5 * median(head_iso));
   EXPECT_LT(median(dir), 0.5 * median(dir_iso));
 }
@@ -171,7 +172,8 @@ TEST(Rigid, WrongMatchesAreFlaggedOutliers) {
   for (const auto& f : v.flags) outliers += f.has(MatchFlag::Outlier);
   EXPECT_GT(outliers, 0);
   EXPECT_EQ(outliers + v.used, static_cast<int>(in.matches.size()));
-  EXPECT_LT(test::directionErrorDeg(v, homingTruth(pose(-1, 0.3, 10), pose(0, 0, 0))), 10.0);
+  // Measured 0.397 deg (homing_test, seed 9, 2026-12-17); margin about 12 %.
+  EXPECT_LT(test::directionErrorDeg(v, homingTruth(pose(-1, 0.3, 10), pose(0, 0, 0))), 0.45);
 }
 
 TEST(RigidOptions, CheckNamesTheField) {

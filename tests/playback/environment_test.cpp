@@ -135,7 +135,7 @@ TEST(WorldEnvironment, ObservationRendersAndSensesWithNoise) {
   ASSERT_TRUE(oa.compass && oa.sonar && oa.imu);
   EXPECT_DOUBLE_EQ(*oa.compass, *ob.compass);
   EXPECT_NE(*oa.compass, p.heading);
-  EXPECT_LT(std::abs(wrap(*oa.compass - p.heading)), deg2rad(10));
+  EXPECT_LT(std::abs(wrap(*oa.compass - p.heading)), deg2rad(1.9));  // measured 1.70 deg (seed 3, 2026-12-17)
   EXPECT_EQ(oa.source, "");
   EXPECT_DOUBLE_EQ(oa.view_pose.x, 0.3);
   // The sonar alone continues the same stream: a fresh Rng gives other noise than the second read.
@@ -143,7 +143,7 @@ TEST(WorldEnvironment, ObservationRendersAndSensesWithNoise) {
   const auto s1 = lab.sonar(p, c), s2 = lab.sonar(p, c);
   ASSERT_TRUE(s1 && s2);
   EXPECT_NE((*s1)[0], (*s2)[0]);
-  EXPECT_NEAR((*s1)[0], (*s2)[0], 0.1);
+  EXPECT_NEAR((*s1)[0], (*s2)[0], 0.015);  // measured 0.0135 m (seed 3, 2026-12-17)
 }
 
 TEST(WorldEnvironment, RejectsBadOptions) {
@@ -232,7 +232,10 @@ TEST(Robot, NoiseOdometryAndHolonomicGrid) {
   noisy.move(kPi / 2, 0.5);
   EXPECT_NE(noisy.truth().heading, noisy.odometry().heading);
   EXPECT_NEAR(noisy.odometry().heading, kPi / 2, 1e-12);  // odometry integrates the commands
-  EXPECT_NEAR(noisy.truth().heading, kPi / 2, 0.5);
+  // The documented model, r (1 + N(0, turn_sigma)) + N(0, turn_bias_sigma), drawn in that order.
+  Rng draws(5);
+  const double turn_rel = draws.gaussian(n.turn_sigma), turn_abs = draws.gaussian(n.turn_bias_sigma);
+  EXPECT_NEAR(noisy.truth().heading, kPi / 2 * (1 + turn_rel) + turn_abs, 1e-12);
 
   const Dataset ds = roomPanorama();
   const GridEnvironment grid(ds, 0);

@@ -59,8 +59,7 @@ TEST(Playback, HsvConvergesInTheLab) {
   const Pose start{.x = -1.2, .y = 0.1, .heading = 0.1};
   const PlaybackRun r = run(lab, home, start, options("hsv", 8));
   EXPECT_EQ(r.collisions, 0);
-  EXPECT_LT(r.final_error, distance(start, home));
-  EXPECT_LT(r.final_error, 0.6);
+  EXPECT_LT(r.final_error, 0.255);  // measured 0.232 m from 1.204 m (playback_test, 2026-12-17); margin 10 %
   EXPECT_EQ(r.stop_reason, "stop-rule");
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.steps[0].matches, 20);
@@ -130,7 +129,7 @@ TEST(Playback, CompassMethodOnTheGridDatabase) {
   const Snapshot& h = *ds.find("g_5_8");
   const Pose start{.x = -1.35, .y = -2.1, .heading = 1.0};  // the heading is the database's on a grid
   const PlaybackRun r = runPlayback(grid, grid.observeSnapshot(h), *h.ground_truth, start, options("alv", 25), nullptr);
-  EXPECT_LT(r.final_error, 0.5 * distance(start, *h.ground_truth));
+  EXPECT_LT(r.final_error, 0.18);  // measured 0.164 m from 2.58 m (playback_test, 2026-12-17); margin 10 %
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.stop_reason, "at-home-view");
   ASSERT_GE(r.steps.size(), 3u);
@@ -167,7 +166,7 @@ TEST(Playback, GoedemeEkfTrackedInTheLab) {
   PlaybackOptions o = options("goedeme-ekf", 10);
   o.keep_tracks = true;
   const PlaybackRun r = run(lab, home, start, o);
-  EXPECT_LT(r.final_error, 0.5 * distance(start, home));
+  EXPECT_LT(r.final_error, 0.075);  // measured 0.067 m from 1.26 m (playback_test, 2026-12-17); margin 12 %
   EXPECT_TRUE(r.steps[0].tracks.empty()) << "the start is matched, not tracked";
   EXPECT_EQ(r.collisions, 0);
   ASSERT_GE(r.steps.size(), 3u);
@@ -201,7 +200,7 @@ TEST(Playback, TrackedHsvAndNoiseAreReproducible) {
   const Pose home{}, start{.x = -1.0, .y = 0.2, .heading = 0.2};
   const PlaybackRun ra = run(a, home, start, o), rb = run(b, home, start, o);
   EXPECT_EQ(withoutTiming(trajectoryCsv(ra)), withoutTiming(trajectoryCsv(rb)));
-  EXPECT_LT(ra.final_error, distance(start, home));
+  EXPECT_LT(ra.final_error, 0.335);  // measured 0.304 m from 1.02 m (playback_test, 2026-12-17); margin 10 %
   ASSERT_GE(ra.steps.size(), 2u);
   EXPECT_GT(ra.steps[1].track_seconds, 0.0);
   EXPECT_NE(ra.steps[1].odometry.x, ra.steps[1].pose.x);  // noise: odometry drifts from truth
