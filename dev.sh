@@ -4,7 +4,7 @@
 #                   (no display: run the batch evaluation of that dataset and print it)
 #   ./dev.sh test   install what is missing, build, run the whole test suite (ctest)
 #   ./dev.sh build  install what is missing and build only
-#   ./dev.sh sanitize  build the core and CLI with ASan + UBSan in build-asan and run their tests
+#   ./dev.sh sanitize  build everything (GUI too) with ASan + UBSan in build-asan and run its tests
 #   ./dev.sh fuzz [S]  build the libFuzzer targets with clang in build-fuzz and run each S seconds (default 20)
 # Safe to run repeatedly: apt runs only when a package is missing.
 # HOMINGLAB_DEBUG_INFO=lines builds with line tables only (-g1: faster to compile; CI uses it).
@@ -18,7 +18,7 @@ PACKAGES=(
   libopencv-dev libeigen3-dev libvtk9-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  xvfb xauth libgl1-mesa-dri
+  xvfb xauth libgl1-mesa-dri python3
   clang libclang-rt-14-dev lld
 )
 
@@ -47,22 +47,49 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
+# ctest with the given arguments. With HOMINGLAB_NO_SKIPS=1 (CI) a skipped or not-run test
+# fails the run: each GoogleTest program already fails on a skip (tests/testing/test_main.cpp),
+# this catches the script tests and programs ctest could not start.
+ctest_no_skips() {
+  local log; log=$(mktemp)
+  local rc=0
+  ctest "$@" 2>&1 | tee "$log" || rc=$?
+  if [ "${HOMINGLAB_NO_SKIPS:-}" = "1" ] && grep -Eq '\*\*\*(Skipped|Not Run)' "$log"; then
+    echo "dev.sh: tests were skipped or not run, and HOMINGLAB_NO_SKIPS=1 allows none:" >&2
+    grep -E '\*\*\*(Skipped|Not Run)' "$log" >&2
+    rc=1
+  fi
+  rm -f "$log"
+  return "$rc"
+}
+
 run_tests() {
-  # GUI tests register themselves under xvfb-run or with QT_QPA_PLATFORM=offscreen.
-  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 900 "$@"
+  # GUI tests register themselves under xvfb-run or with QT_QPA_PLATFORM=offscreen. Timeouts
+  # are each test's own (cmake/HomingLab.cmake).
+  ctest_no_skips --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "$@"
 }
 
 sanitize() {
   local dir=build-asan
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=OFF \
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=ON \
     -DHOMINGLAB_BUILD_BENCHMARKS=OFF -DHOMINGLAB_WERROR=OFF -DHOMINGLAB_DEBUG_INFO=lines \
     -DHOMINGLAB_UNITY_BUILD=${HOMINGLAB_UNITY_BUILD:-OFF} >/dev/null
   cmake --build "$dir" -j "$JOBS"
-  # A failed program runs once more: LeakSanitizer's exit-time tracer can crash under load
-  # ("Tracer caught signal 11" after all of features_match_test's tests had passed, once, on
-  # 2 busy cores). A real failure fails twice, and the first run's output stays in the log.
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 1800 -LE slow --repeat until-pass:2
+  # Leaks inside Qt, Mesa and fontconfig are suppressed by tests/sanitizer/lsan.supp (the
+  # GUI programs run here too); timeouts are tripled by cmake/HomingLab.cmake.
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0
+  local junit=$PWD/$dir/sanitize-junit.xml rc=0
+  ctest_no_skips --test-dir "$dir" --output-on-failure -j "$JOBS" -LE slow --output-junit "$junit" || rc=$?
+  [ "$rc" -eq 0 ] && return 0
+  # Only LeakSanitizer's own exit-time crash ("Tracer caught signal 11" after every test of
+  # the program had passed, seen on 2 busy cores) is retried, once; any other failure fails.
+  local retry
+  retry=$(python3 tests/sanitizer/tracer_crashes.py "$junit") || return 1
+  [ -n "$retry" ] || return "$rc"
+  echo "dev.sh: LeakSanitizer's tracer crashed at exit in: $retry; running those once more" >&2
+  ctest_no_skips --test-dir "$dir" --output-on-failure -R "^($(echo "$retry" | paste -sd'|'))\$"
 }
 
 run_app() {

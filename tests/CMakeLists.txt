@@ -1,6 +1,9 @@
 add_library(hl_testing STATIC testing/testing.cpp)
 target_include_directories(hl_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing)
 target_link_libraries(hl_testing PUBLIC GTest::gtest)
+# Every test program's main(): reports skipped tests to ctest as skipped.
+add_library(hl_test_main STATIC testing/test_main.cpp)
+target_link_libraries(hl_test_main PRIVATE hl_testing)
 # hominglab-cli in-process, for the tests of its commands.
 add_library(hl_testing_cli STATIC testing/cli_runner.cpp)
 target_link_libraries(hl_testing_cli PUBLIC hl_testing hl_cli)
@@ -17,6 +20,7 @@ add_subdirectory(features)
 add_subdirectory(playback)
 add_subdirectory(eval)
 add_subdirectory(experiments)
+add_subdirectory(readme)
 add_subdirectory(cli)
 if(HOMINGLAB_BUILD_GUI)
   add_subdirectory(widgets)
@@ -24,3 +28,4 @@ endif()
 if(HOMINGLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+

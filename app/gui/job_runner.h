@@ -47,12 +47,17 @@ class JobRunner : public QObject {
   bool running(const QString& slot) const { return slots_.count(slot) != 0; }
   bool busy() const { return !slots_.empty(); }
   int runningCount() const { return static_cast<int>(slots_.size()); }
+  // Jobs whose work has not yet come back, superseded and cancelled ones included: once it is
+  // 0, no result of an earlier start can still arrive (what a test of "dropped" waits for).
+  int inFlight() const { return in_flight_; }
 
  signals:
   // Of the job that reported last; fraction in [0, 1], or < 0 when unknown.
   void progress(const QString& title, double fraction, const QString& what);
   void busyChanged(bool busy);
   void finished(const QString& slot);
+  // The last job in flight has come back (its result delivered or dropped).
+  void drained();
 
  private:
   struct Running {
@@ -68,6 +73,7 @@ class JobRunner : public QObject {
 
   std::map<QString, Running> slots_;
   int next_generation_ = 0;
+  int in_flight_ = 0;
   QThreadPool pool_;
 };
 
@@ -87,16 +93,19 @@ void JobRunner::start(const QString& slot, const QString& title, std::function<R
   emit progress(title, -1.0, QString());
   using Outcome = detail::JobOutcome<Result>;
   auto* watcher = new QFutureWatcher<Outcome>(this);
+  ++in_flight_;
   connect(watcher, &QFutureWatcherBase::finished, this,
           [this, watcher, slot, generation, done = std::move(done), failed = std::move(failed)] {
             Outcome outcome = watcher->result();
             watcher->deleteLater();
-            if (!leave(slot, generation)) return;  // superseded or cancelled
-            if (outcome.value) {
-              done(std::move(*outcome.value));
-            } else if (!outcome.error.isEmpty() && failed) {
-              failed(outcome.error);
+            if (leave(slot, generation)) {  // else superseded or cancelled: dropped
+              if (outcome.value) {
+                done(std::move(*outcome.value));
+              } else if (!outcome.error.isEmpty() && failed) {
+                failed(outcome.error);
+              }
             }
+            if (--in_flight_ == 0) emit drained();
           });
   const ProgressFn report = progressTo(slot, generation, title);
   watcher->setFuture(QtConcurrent::run(&pool_, [work = std::move(work), cancel, report]() -> Outcome {

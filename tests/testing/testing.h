@@ -8,6 +8,10 @@
 
 namespace hl::test {
 
+// Exit code of a test program in which some test was skipped and none failed (test_main.cpp);
+// hominglab_add_test gives it to ctest as SKIP_RETURN_CODE.
+inline constexpr int kSkippedExitCode = 77;
+
 // Project source root (from HOMINGLAB_SOURCE_ROOT, set by ctest).
 std::filesystem::path sourceRoot();
 // ../shared/datasets/<name>. If absent: the test is skipped with a message, or fails when

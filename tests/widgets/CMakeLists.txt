@@ -66,4 +66,5 @@ endif()
 # The GUI on the real recordings of ../shared/datasets.
 add_test(NAME gui_opens_shared_datasets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shared_datasets_smoke.sh $<TARGET_FILE:hominglab> ${HOMINGLAB_SOURCE_ROOT})
-set_tests_properties(gui_opens_shared_datasets PROPERTIES TIMEOUT 300 LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+set_tests_properties(gui_opens_shared_datasets PROPERTIES TIMEOUT 300 LABELS gui SKIP_RETURN_CODE 77
+                     ENVIRONMENT QT_QPA_PLATFORM=offscreen)

@@ -8,7 +8,7 @@ gui=$1
 shared=$2/../shared/datasets
 if [ ! -d "$shared" ]; then
   if [ "${HOMINGLAB_REQUIRE_SHARED_DATA:-}" = "1" ]; then echo "missing $shared"; exit 1; fi
-  echo "skipped: $shared is absent"; exit 0
+  echo "skipped: $shared is absent"; exit 77  # ctest: Skipped (SKIP_RETURN_CODE)
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

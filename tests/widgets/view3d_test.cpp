@@ -96,7 +96,6 @@ int differingPixels(const QImage& a, const QImage& b) {
 class View3DTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (isChild()) GTEST_SKIP() << "only the offscreen check runs in the child process";
     ASSERT_TRUE(view_.hasOpenGL()) << "run under xvfb-run: " << view_.messageText().toStdString();
     view_.resize(640, 480);
     view_.show();

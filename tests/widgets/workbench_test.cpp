@@ -3,6 +3,8 @@
 // Screenshots of every panel go to $HOMINGLAB_SCREENSHOT_DIR (the build's screenshots/).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -10,6 +12,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
+#include <QThread>
 #include <QTimer>
 
 #include "dataset/load.h"
@@ -57,6 +60,17 @@ struct WorkbenchFixture : ::testing::Test {
     window = std::make_unique<MainWindow>(o);
     window->resize(1500, 950);
     window->show();
+  }
+
+  // Waits until every job started so far has come back, superseded and cancelled ones
+  // included, so that a negative check cannot pass by looking before a late result.
+  ::testing::AssertionResult waitUntilDrained() {
+    JobRunner& jobs = window->workbench()->jobs();
+    if (jobs.inFlight() == 0) return ::testing::AssertionSuccess();
+    QSignalSpy drained(&jobs, &JobRunner::drained);
+    if (!drained.wait(kWaitMs)) return ::testing::AssertionFailure() << jobs.inFlight() << " jobs still in flight";
+    QCoreApplication::processEvents();  // results queued behind the last watcher
+    return ::testing::AssertionSuccess();
   }
 
   // Opens a dataset and waits until the default pair's results are on screen.
@@ -164,6 +178,9 @@ TEST_F(WorkbenchFixture, FieldDrawsOneArrowPerCellWithoutStallingTheGuiThread) {
   ASSERT_TRUE(paired.wait(kWaitMs));  // the new pair's panels first: the probe times the field alone
 
   // Event-loop latency probe: a 10 ms timer whose longest gap is measured while the field runs.
+  // The load: the field's default, one worker per core (all of them), so the GUI thread
+  // shares the cores with the field; ctest runs this program alone (RUN_SERIAL), so nothing
+  // else competes. Under that load the GUI thread must still answer within 100 ms.
   QElapsedTimer clock;
   qint64 last = 0, worst = 0;
   QTimer probe;
@@ -179,6 +196,8 @@ TEST_F(WorkbenchFixture, FieldDrawsOneArrowPerCellWithoutStallingTheGuiThread) {
   window->computeField("alv");
   ASSERT_TRUE(field.wait(kWaitMs)) << errors.join("; ").toStdString();
   probe.stop();
+  std::printf("[ measured ] GUI thread's longest gap %lld ms while the field ran on all %d cores\n",
+              static_cast<long long>(worst), QThread::idealThreadCount());
   EXPECT_LT(worst, 100) << "the GUI thread stalled for " << worst << " ms";
 
   const size_t cells = gridFieldCurrents(ds, "g_4_8").size();
@@ -195,8 +214,7 @@ TEST_F(WorkbenchFixture, ANewerFieldRequestSupersedesTheOlder) {
   QSignalSpy field(window->workbench(), &Workbench::fieldReady);
   window->computeField("alv");
   window->computeField("argyros");
-  ASSERT_TRUE(field.wait(kWaitMs));
-  QTest::qWait(200);
+  ASSERT_TRUE(waitUntilDrained());  // both jobs back: a late "alv" would be counted below
   ASSERT_EQ(field.count(), 1);
   EXPECT_TRUE(field.at(0).at(1).toString().startsWith("argyros"));
   for (const auto& r : window->workbench()->field()) EXPECT_EQ(r.method, "argyros");
@@ -212,7 +230,8 @@ TEST_F(WorkbenchFixture, CancelStopsTheFieldAndDropsItsResult) {
   EXPECT_FALSE(window->workbench()->jobs().busy());
   ASSERT_FALSE(busy.isEmpty());
   EXPECT_FALSE(busy.last().at(0).toBool());
-  EXPECT_FALSE(field.wait(1500)) << "a cancelled field must not arrive";
+  ASSERT_TRUE(waitUntilDrained());
+  EXPECT_EQ(field.count(), 0) << "a cancelled field must not arrive";
   EXPECT_TRUE(window->workbench()->field().empty());
 }
 
