@@ -2,7 +2,8 @@
 # HomingLab developer entry point.
 #   ./dev.sh run    install what is missing, build, open the GUI on datasets/lab-stereo
 #                   (no display: run the batch evaluation of that dataset and print it)
-#   ./dev.sh test   install what is missing, build, run the whole test suite (ctest)
+#   ./dev.sh test   install what is missing, build, run the whole test suite (ctest; label `full`,
+#                   the 15-minute README-figures tier, only when asked: ./dev.sh test -L full)
 #   ./dev.sh build  install what is missing and build only
 #   ./dev.sh sanitize  build everything (GUI too) with ASan + UBSan in build-asan and run its tests
 #   ./dev.sh fuzz [S]  build the libFuzzer targets with clang in build-fuzz and run each S seconds (default 20)
@@ -65,7 +66,9 @@ ctest_no_skips() {
 
 run_tests() {
   # GUI tests register themselves under xvfb-run or with QT_QPA_PLATFORM=offscreen. Timeouts
-  # are each test's own (cmake/HomingLab.cmake).
+  # are each test's own (cmake/HomingLab.cmake). Without arguments every test but label
+  # `full` (the whole slow tier of the README figures, 15 minutes: ./dev.sh test -L full).
+  [ $# -eq 0 ] && set -- -LE full
   ctest_no_skips --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "$@"
 }
 

@@ -2,8 +2,9 @@
 # with a tolerance (readme_figures.py; `readme_figures.py --list` prints the table).
 #   readme_figures       fast tier (about a minute): homing_test's measured figures, the home,
 #                        field and playback examples, rgbd-office-5, import_test, KLT, defaults
-#   readme_figures_slow  slow tier (label slow): the match-quality sweeps and the experiments'
-#                        tables (rhsv-tilt, rhsv-clutter, omni-structure, bon-fields at test size)
+#   readme_figures_slow  the slow figures CI checks (labels readme, slow; HOMINGLAB_README_SLOW)
+#   readme_figures_full  the whole slow tier (label full, not in ./dev.sh test): the
+#                        match-quality sweeps and the experiments' tables
 # Both also fail when a README anchor is missing or ambiguous (a reworded README).
 # Not in the sanitizer build: the commands are the code its own test programs already cover,
 # and under ASan they take several times as long.
@@ -15,13 +16,13 @@ if(NOT HOMINGLAB_PYTHON3 OR NOT TARGET hominglab-cli)
   message(STATUS "readme_figures: no python3 or no hominglab-cli; the README check is not registered")
   return()
 endif()
-# Which figures readme_figures_slow checks: ids or id prefixes, comma-separated (see --list;
-# e.g. experiments.rhsv-clutter,experiments.bon-fields.gradient); empty: the whole slow tier.
-set(HOMINGLAB_README_SLOW "" CACHE STRING "figures of readme_figures_slow (empty: the whole slow tier)")
-set(slow_selection --tier slow)
-if(HOMINGLAB_README_SLOW)
-  set(slow_selection --only ${HOMINGLAB_README_SLOW})
-endif()
+# Which slow figures CI checks (readme_figures_slow): ids or id prefixes, comma-separated (see
+# --list). The default takes about 2 minutes on 2 cores (omni-structure 40 s, the bon-fields
+# gradient methods 88 s, measured at load 3); the whole slow tier (readme_figures_full, label
+# full, about 15 minutes: rhsv-tilt 191 s, its upright run 152 s, rhsv-clutter 69 + 72 s,
+# bon-fields PredSearchEDA 167 s, the feature-quality sweeps 99 s) runs with ctest -L full.
+set(HOMINGLAB_README_SLOW "experiments.omni-structure,experiments.bon-fields.gradient"
+    CACHE STRING "figures of readme_figures_slow, the slow README figures CI checks")
 
 set(readme_args
   --cli $<TARGET_FILE:hominglab-cli> --source ${HOMINGLAB_SOURCE_ROOT} --build ${CMAKE_BINARY_DIR}
@@ -36,6 +37,11 @@ set_tests_properties(readme_figures PROPERTIES TIMEOUT 900 LABELS readme
   ENVIRONMENT "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT}")
 
 add_test(NAME readme_figures_slow
-  COMMAND ${HOMINGLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures.py ${readme_args} ${slow_selection})
-set_tests_properties(readme_figures_slow PROPERTIES TIMEOUT 5400 LABELS "readme;slow" RUN_SERIAL TRUE
+  COMMAND ${HOMINGLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures.py ${readme_args} --only ${HOMINGLAB_README_SLOW})
+set_tests_properties(readme_figures_slow PROPERTIES TIMEOUT 1800 LABELS "readme;slow" RUN_SERIAL TRUE
+  ENVIRONMENT "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT}")
+
+add_test(NAME readme_figures_full
+  COMMAND ${HOMINGLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures.py ${readme_args} --tier slow)
+set_tests_properties(readme_figures_full PROPERTIES TIMEOUT 5400 LABELS "readme;slow;full" RUN_SERIAL TRUE
   ENVIRONMENT "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT}")

@@ -780,7 +780,7 @@ fig("experiments.rhsv-tilt.upright-matches", "With upright SIFT the rolled home 
                                       summary(j, "hsv-level")["mean_matches"]])(exp_json(r, "rhsv-tilt"))),
     labels=["rolled", "level"])
 fig("experiments.rhsv-tilt.upright-first-10",
-    "Today's upright run repeats the same 10 trials, seeds and poses: HSV {}, RHSV {} mm", "rhsv-tilt.upright",
+    "Today's upright run repeats the same 10 trials (the first 10 near-axis ones), seeds and poses: HSV {}, RHSV {} mm", "rhsv-tilt.upright",
     from_result(lambda r: (lambda j: [summary(j, "hsv-rolled", "paper_trials")["error_mm"]["mean"],
                                       summary(j, "rhsv-rolled", "paper_trials")["error_mm"]["mean"]])(
         exp_json(r, "rhsv-tilt"))),
@@ -933,13 +933,21 @@ for n, (title, shard, sweep, variable, value) in enumerate(BON_ROWS):
             why="README rounding; the full run's own layouts (exact), mean difference to the ideal field")
 
 
+def leaders_targets(r):
+    """Gradient-NW's and ALV's errors, the range of the leaders' (NW, KW) and ALV's targets."""
+    def at(m, c):
+        return bon_value(r, "wrong-compass10", "wrong_percent", 50, m, c)
+    leaders = [at(m, "target_median") for m in ("grad-nw", "grad-kw")]
+    return [at("grad-nw", "ideal_mean"), at("alv", "ideal_mean"), min(leaders), max(leaders),
+            at("alv", "target_median")]
+
+
 fig("experiments.bon-fields.gradient.fig4c-variance",
-    "lead clearly ({} degrees against ALV's {}; implied targets {} m from home against {} m)", "bon-fields.gradient.b",
-    from_result(lambda r: [bon_value(r, "wrong-compass10", "wrong_percent", 50, m, c) for m, c in
-                           (("grad-nw", "ideal_mean"), ("alv", "ideal_mean"), ("grad-nw", "target_median"),
-                            ("alv", "target_median"))]),
-    labels=["grad-nw_deg", "alv_deg", "grad-nw_target_m", "alv_target_m"],
-    why="README rounding; Gradient-NW stands for the leaders, implied targets as the summary's medians")
+    "lead clearly ({} degrees against ALV's {}; implied targets {} to {} m from home against {} m)",
+    "bon-fields.gradient.b", from_result(leaders_targets),
+    labels=["grad-nw_deg", "alv_deg", "leaders_target_min_m", "leaders_target_max_m", "alv_target_m"],
+    why="README rounding; Gradient-NW stands for the leaders' error, their targets as the range of "
+        "the summary's medians (Gradient-NW, Gradient-KW)")
 fig("experiments.bon-fields.gradient.fig4c-sd", "they only tie Online-ALV ({} against {}; targets {} m against {} m)",
     "bon-fields.gradient.c",
     from_result(lambda r: [bon_value(r, "wrong-compass10", "wrong_percent", 50, m, c) for m, c in

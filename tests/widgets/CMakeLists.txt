@@ -43,6 +43,13 @@ hominglab_add_test(widgets_view3d_test
   LABELS gui
   ENV HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots
   XVFB)
+if(HOMINGLAB_SANITIZE)
+  # Under a real X display libdbus leaks at exit blocks whose allocating library is already
+  # unloaded ("<unknown module>"), so no suppression can name them; this program alone runs
+  # without leak detection (ASan and UBSan still check it). The offscreen GUI programs keep it.
+  set_tests_properties(widgets_view3d_test PROPERTIES ENVIRONMENT
+    "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT};HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 
 # The workbench end to end through the real main window (panel screenshots in screenshots/).
 hominglab_add_test(gui_workbench_test
