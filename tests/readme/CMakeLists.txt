@@ -33,15 +33,15 @@ set(readme_args
 
 add_test(NAME readme_figures
   COMMAND ${HOMINGLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures.py ${readme_args} --tier fast)
-set_tests_properties(readme_figures PROPERTIES TIMEOUT 900 LABELS readme
+set_tests_properties(readme_figures PROPERTIES TIMEOUT 900 LABELS readme SKIP_RETURN_CODE 77
   ENVIRONMENT "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT}")
 
 add_test(NAME readme_figures_slow
   COMMAND ${HOMINGLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures.py ${readme_args} --only ${HOMINGLAB_README_SLOW})
-set_tests_properties(readme_figures_slow PROPERTIES TIMEOUT 1800 LABELS "readme;slow" RUN_SERIAL TRUE
+set_tests_properties(readme_figures_slow PROPERTIES TIMEOUT 1800 LABELS "readme;slow" RUN_SERIAL TRUE SKIP_RETURN_CODE 77
   ENVIRONMENT "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT}")
 
 add_test(NAME readme_figures_full
   COMMAND ${HOMINGLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures.py ${readme_args} --tier slow)
-set_tests_properties(readme_figures_full PROPERTIES TIMEOUT 5400 LABELS "readme;slow;full" RUN_SERIAL TRUE
+set_tests_properties(readme_figures_full PROPERTIES TIMEOUT 5400 LABELS "readme;slow;full" RUN_SERIAL TRUE SKIP_RETURN_CODE 77
   ENVIRONMENT "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT}")

@@ -20,7 +20,8 @@ Run from CMake (tests/readme/CMakeLists.txt: ctest -L readme) or by hand:
   readme_figures.py --cli build/app/cli/hominglab-cli --source . --build build [--tier fast|slow|all]
                     [--only ID,...] [--list] [--threads N] [--keep DIR [--reuse]]
 Exit 0 when every selected figure matches, 1 when one does not or an anchor is missing or
-ambiguous, 2 on bad arguments. Python 3 standard library only.
+ambiguous, 2 on bad arguments, 77 when figures were skipped and none failed. Python 3
+standard library only.
 """
 
 import argparse
@@ -1081,7 +1082,11 @@ def main():
     print("\n%d values checked, %d failed, %d figures skipped; %d runs in %.1f s (%s)" % (
         sum(1 for r in rows if r[4] in ("ok", "FAIL")), failures, skipped, len(runs_done),
         time.monotonic() - start, ", ".join("%s %.1f s" % (k, v.seconds) for k, v in runs_done)))
-    return 1 if failures else 0
+    if failures:
+        return 1
+    # Skipped figures (a missing ../shared/datasets recording) make ctest say Skipped, not
+    # Passed (SKIP_RETURN_CODE 77, as every test program of the suite); CI allows none.
+    return 77 if skipped else 0
 
 
 if __name__ == "__main__":
