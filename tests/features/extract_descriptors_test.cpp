@@ -1,6 +1,8 @@
 // Colour moments and column segments (the project's own descriptors), and ExtractorOptions' check and key.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -75,12 +77,14 @@ TEST(ColourMoments, FeaturesKeepTheirMomentsUnderUniformBrightnessScale) {
   const cv::Mat b = colourMoments(darker, f.keypoints);
   int close = 0;
   for (int i = 0; i < a.rows; ++i) close += cv::norm(a.row(i), b.row(i)) < 0.05;
-  EXPECT_GE(close, static_cast<int>(0.9 * a.rows));
+  std::printf("[ measured ] %d of %d moments within 0.05 after scaling by 0.7\n", close, a.rows);
+  EXPECT_GE(close, static_cast<int>(0.99 * a.rows));  // measured (this test): 1,306 of 1,308
   // Not trivially so: a different patch has different moments.
   const cv::Mat other = colourMoments(v.image, std::vector<cv::Rect>{cv::Rect(0, 0, v.image.cols, v.image.rows)});
   int differ = 0;
   for (int i = 0; i < a.rows; ++i) differ += cv::norm(a.row(i), other.row(0)) > 0.1;
-  EXPECT_GT(differ, a.rows / 4);
+  std::printf("[ measured ] %d of %d differ from the whole image's by more than 0.1\n", differ, a.rows);
+  EXPECT_GE(differ, static_cast<int>(0.99 * a.rows));  // measured (this test): 1,308 of 1,308
 }
 
 TEST(ColumnSegments, FindsTheRunBetweenTwoEdges) {

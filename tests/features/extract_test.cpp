@@ -1,6 +1,8 @@
 // Feature extraction: every extractor on rendered strips and panoramas, budgets, the seam, determinism, errors.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -247,17 +249,25 @@ TEST(Extractor, PanoramaSeamIsInvisible) {
     // ORB resamples its levels by 1.2, so coarser levels do not move by whole pixels when the
     // image is rolled (nothing to do with the seam): compare its finest level only.
     const bool level0 = name == "orb";
-    int n = 0;
-    // Every feature of the original reappears half a turn on, and vice versa.
-    EXPECT_GE(fractionFoundShifted(a, b, width / 2, width, 0, level0, &n), 0.9) << name;
-    EXPECT_GE(n, 50) << name;
-    EXPECT_GE(fractionFoundShifted(b, a, width / 2, width, 0, level0, &n), 0.9) << name;
-    // Features near the original seam sit mid-image once rolled: found there too, with the
-    // same descriptor; and those near the rolled image's seam are the original's mid-image ones.
-    EXPECT_GE(fractionFoundShifted(a, b, width / 2, width, 16, level0, &n), 0.9) << name;
-    EXPECT_GE(n, 5) << name << ": too few features near the seam to test it";
-    EXPECT_GE(fractionFoundShifted(b, a, width / 2, width, 16, level0, &n), 0.9) << name;
-    EXPECT_GE(n, 5) << name << ": too few features near the rolled seam to test it";
+    int n[4] = {0, 0, 0, 0};
+    // Every feature of the original reappears half a turn on, and vice versa; features near
+    // the original seam sit mid-image once rolled: found there too, with the same descriptor;
+    // and those near the rolled image's seam are the original's mid-image ones.
+    const double found[4] = {fractionFoundShifted(a, b, width / 2, width, 0, level0, &n[0]),
+                             fractionFoundShifted(b, a, width / 2, width, 0, level0, &n[1]),
+                             fractionFoundShifted(a, b, width / 2, width, 16, level0, &n[2]),
+                             fractionFoundShifted(b, a, width / 2, width, 16, level0, &n[3])};
+    std::printf("[ measured ] %s: found shifted %.3f of %d, %.3f of %d; near the seam %.3f of %d, %.3f of %d\n",
+                name.c_str(), found[0], n[0], found[1], n[1], found[2], n[2], found[3], n[3]);
+    // Measured (this test): 0.999 or more of 570 to 1,644 features, every one of the 22 to 89
+    // near a seam. Allowed: 0.5 % lost overall, one near a seam.
+    EXPECT_GE(found[0], 0.995) << name;
+    EXPECT_GE(found[1], 0.995) << name;
+    EXPECT_GE(found[2] * n[2], n[2] - 1.5) << name;
+    EXPECT_GE(found[3] * n[3], n[3] - 1.5) << name;
+    EXPECT_GE(n[0], 500) << name;
+    EXPECT_GE(n[2], 20) << name << ": too few features near the seam to test it";
+    EXPECT_GE(n[3], 20) << name << ": too few features near the rolled seam to test it";
     // None found twice (once in the wrapped margin, once inside).
     for (std::size_t i = 0; i < a.size(); ++i)
       for (std::size_t j = i + 1; j < a.size(); ++j)

@@ -185,9 +185,11 @@ TEST(KltTracker, TracksPinholeRouteWithinOnePixel) {
   const double median = percentile(errors, 0.5), p90 = percentile(errors, 0.9);
   std::printf("pinhole 320x240, %zu frames: %zu errors, median %.3f px, 90%% %.3f px; per step %.2f ms (CPU %.2f ms)\n",
               frames.size(), errors.size(), median, p90, 1000.0 * seconds / steps, 1000.0 * cpu / steps);
-  ASSERT_GT(errors.size(), 2000u);
-  EXPECT_LT(median, 1.0);
-  EXPECT_LT(p90, 2.0);
+  // The issue asked for a median below 1 px; measured (this test): 3,808 errors, median 0.271 px,
+  // 90 % 1.183 px. The bounds are those plus about 10 %.
+  ASSERT_GT(errors.size(), 3600u);
+  EXPECT_LT(median, 0.30);
+  EXPECT_LT(p90, 1.30);
 
   // Most starting tracks whose point is still in view (well inside the border) survive.
   int visible = 0, alive = 0;
@@ -203,7 +205,7 @@ TEST(KltTracker, TracksPinholeRouteWithinOnePixel) {
   }
   std::printf("starting tracks still in view: %d, alive %d\n", visible, alive);
   ASSERT_GT(visible, 100);
-  EXPECT_GT(alive, 0.8 * visible);
+  EXPECT_GE(alive, visible - 2);  // measured (this test): 119 of 119
 
   // Polylines: tracks in id order, consecutive frames, one point per frame.
   for (size_t i = 0; i < t.tracks().size(); ++i) {
@@ -273,10 +275,12 @@ TEST(KltTracker, ForwardBackwardDropsChangedPoints) {
   }
   std::printf("patch: %d tracks, %d survive the check, %d without it; elsewhere %d of %d survive\n", inside,
               inside_alive, inside_unchecked, far_alive, far_plain);
+  // Measured (this test): 24 tracks in the patch, 0 survive the check, 24 without it; 202 of
+  // 202 elsewhere.
   ASSERT_GE(inside, 10);
-  EXPECT_LE(inside_alive, inside / 10);
-  EXPECT_GT(inside_unchecked, inside / 2);  // LK itself reports success there: the check drops them
-  EXPECT_GE(far_alive, 0.95 * far_plain);
+  EXPECT_LE(inside_alive, 1);
+  EXPECT_GE(inside_unchecked, inside - 1);  // LK itself reports success there: the check drops them
+  EXPECT_GE(far_alive, far_plain - 2);
 }
 
 // Turning 3 degrees per frame for 30 frames (87 degrees, more than the 60 degree field of
@@ -317,7 +321,7 @@ TEST(KltTracker, RedetectionKeepsTracksWithFreshIds) {
   const std::vector<double> errors = trackingErrors(t, spec, poses);
   std::printf("turning 160x120: %zu tracks, %zu errors, median %.3f px, 90%% %.3f px\n", t.tracks().size(),
               errors.size(), percentile(errors, 0.5), percentile(errors, 0.9));
-  EXPECT_LT(percentile(errors, 0.5), 1.0);
+  EXPECT_LT(percentile(errors, 0.5), 0.25);  // measured (this test): 0.207 px
 
   o.redetect_fraction = 0;  // control: without re-detection the tracks run out
   EXPECT_LT(static_cast<int>(trackAll(o, frames).aliveIds().size()), 0.5 * o.max_corners);
@@ -412,8 +416,8 @@ TEST(KltTracker, WrapTracksAcrossTheSeam) {
   const std::vector<double> errors = trackingErrors(t, spec, poses);
   std::printf("panorama 360x75 turning: %zu tracks, %d crossed the seam, median %.3f px, 90%% %.3f px\n",
               t.tracks().size(), crossed, percentile(errors, 0.5), percentile(errors, 0.9));
-  EXPECT_GE(crossed, 10);
-  EXPECT_LT(percentile(errors, 0.5), 1.0);
+  EXPECT_GE(crossed, 36);                    // measured (this test): 40
+  EXPECT_LT(percentile(errors, 0.5), 0.15);  // measured (this test): 0.129 px
 
   o.wrap = false;  // control: no track crosses, and fewer starting tracks last
   const KltTracker flat = trackAll(o, frames);
@@ -424,7 +428,8 @@ TEST(KltTracker, WrapTracksAcrossTheSeam) {
     for (const Track& track : k.tracks()) n += track.frames.front() == 0 && track.alive;
     return n;
   };
-  EXPECT_GT(lasting(t), lasting(flat) + 10);
+  std::printf("starting tracks lasting: %d with wrap, %d without\n", lasting(t), lasting(flat));
+  EXPECT_GT(lasting(t), lasting(flat) + 35);  // measured (this test): 294 against 253
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // numbers copied from a run.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -85,8 +87,10 @@ TEST(Matcher, StripPairKeptMatchesAreCorrect) {
   const MatchResult r = match(p, MatchOptions{});
   EXPECT_EQ(r.geometric, EpipolarOutcome::Verified);
   const Grade g = grade(p, r);
-  EXPECT_GE(g.correct + g.wrong, 40) << "too few graded kept matches";
-  EXPECT_GE(g.share(), 0.9) << g.correct << " correct, " << g.wrong << " wrong";
+  std::printf("[ measured ] %d kept, %d correct, %d wrong\n", r.kept(), g.correct, g.wrong);
+  // Measured (this test): 354 kept, 352 correct.
+  EXPECT_GE(g.correct + g.wrong, 330) << "too few graded kept matches";
+  EXPECT_GE(g.share(), 0.99) << g.correct << " correct, " << g.wrong << " wrong";
 }
 
 TEST(Matcher, PanoramaPairKeptMatchesAreCorrect) {
@@ -95,8 +99,10 @@ TEST(Matcher, PanoramaPairKeptMatchesAreCorrect) {
   const MatchResult r = match(p, MatchOptions{});
   EXPECT_EQ(r.geometric, EpipolarOutcome::Verified);
   const Grade g = grade(p, r);
-  EXPECT_GE(g.correct + g.wrong, 40) << "too few graded kept matches";
-  EXPECT_GE(g.share(), 0.9) << g.correct << " correct, " << g.wrong << " wrong";
+  std::printf("[ measured ] %d kept, %d correct, %d wrong\n", r.kept(), g.correct, g.wrong);
+  // Measured (this test): 488 kept, 486 correct.
+  EXPECT_GE(g.correct + g.wrong, 460) << "too few graded kept matches";
+  EXPECT_GE(g.share(), 0.99) << g.correct << " correct, " << g.wrong << " wrong";
 }
 
 TEST(Matcher, GeometricOutliersAreMostlyWrong) {
@@ -107,9 +113,12 @@ TEST(Matcher, GeometricOutliersAreMostlyWrong) {
   const MatchResult r = match(p, loose);
   ASSERT_EQ(r.geometric, EpipolarOutcome::Verified);
   const Grade kept = grade(p, r), dropped = grade(p, r, MatchStatus::GeometricOutlier);
-  ASSERT_GT(dropped.correct + dropped.wrong, 5);
-  EXPECT_LT(dropped.share(), 0.5) << dropped.correct << " correct among the geometric outliers";
-  EXPECT_GT(kept.share(), dropped.share());
+  std::printf("[ measured ] kept %d correct / %d wrong, geometric outliers %d correct / %d wrong\n", kept.correct,
+              kept.wrong, dropped.correct, dropped.wrong);
+  // Measured (this test): kept 448 correct and 8 wrong; the 34 outliers all wrong.
+  ASSERT_GT(dropped.correct + dropped.wrong, 25);
+  EXPECT_LE(dropped.share(), 0.1) << dropped.correct << " correct among the geometric outliers";
+  EXPECT_GE(kept.share(), 0.975);
 }
 
 TEST(Matcher, StatusesAndCountsAreConsistent) {
@@ -298,7 +307,11 @@ TEST(Matcher, ColourCheckOnRenderedPair) {
     const double d = cv::norm(p.home.colour.row(m.home), p.current.colour.row(m.current), cv::NORM_L2);
     EXPECT_EQ(m.status == MatchStatus::ColourMismatch, d > 0.3);
   }
-  EXPECT_GE(grade(p, r).share(), 0.9);
+  const Grade g = grade(p, r);
+  std::printf("[ measured ] colour check: %d dropped, kept %d correct / %d wrong\n",
+              r.count(MatchStatus::ColourMismatch), g.correct, g.wrong);
+  EXPECT_GE(r.count(MatchStatus::ColourMismatch), 5);  // measured (this test): 9
+  EXPECT_GE(g.share(), 0.99);                          // measured (this test): 344 of 345
 }
 
 TEST(Matcher, DeterministicAtAnyThreadCount) {
@@ -338,9 +351,11 @@ TEST(Matcher, FlannAgreesWithBruteForce) {
     const auto approx = keptPairs(match(*p, flann));
     std::vector<std::pair<int, int>> common;
     std::set_intersection(exact.begin(), exact.end(), approx.begin(), approx.end(), std::back_inserter(common));
-    ASSERT_GT(exact.size(), 20u);
-    EXPECT_GE(static_cast<double>(common.size()), 0.9 * static_cast<double>(exact.size()));
-    EXPECT_GE(static_cast<double>(common.size()), 0.9 * static_cast<double>(approx.size()));
+    std::printf("[ measured ] brute force %zu, flann %zu, common %zu\n", exact.size(), approx.size(), common.size());
+    // Measured (this test): strip 354, 357 and 353 in common; panorama 488, 493 and 488.
+    ASSERT_GT(exact.size(), 300u);
+    EXPECT_GE(static_cast<double>(common.size()), 0.98 * static_cast<double>(exact.size()));
+    EXPECT_GE(static_cast<double>(common.size()), 0.98 * static_cast<double>(approx.size()));
   }
 }
 
@@ -355,14 +370,17 @@ TEST(Matcher, BinaryDescriptorsWithBothMatchers) {
     const double d = cv::norm(p.home.descriptors.row(m.home), p.current.descriptors.row(m.current), cv::NORM_HAMMING);
     EXPECT_EQ(static_cast<double>(m.distance), d);
   }
-  EXPECT_GT(exact.kept(), 20);
-  EXPECT_GE(grade(p, exact).share(), 0.8);
+  const Grade g = grade(p, exact);
+  std::printf("[ measured ] orb brute force: %d kept, %d correct, %d wrong\n", exact.kept(), g.correct, g.wrong);
+  EXPECT_GT(exact.kept(), 150);  // measured (this test): 168, all correct
+  EXPECT_GE(g.share(), 0.99);
   // LSH is coarse: it may miss candidates, but what it keeps is mostly what brute force keeps.
   const auto e = keptPairs(exact), a = keptPairs(approx);
   std::vector<std::pair<int, int>> common;
   std::set_intersection(e.begin(), e.end(), a.begin(), a.end(), std::back_inserter(common));
-  EXPECT_GT(a.size(), 10u);
-  EXPECT_GE(static_cast<double>(common.size()), 0.7 * static_cast<double>(a.size()));
+  std::printf("[ measured ] orb flann %zu kept, %zu of them also by brute force\n", a.size(), common.size());
+  EXPECT_GT(a.size(), 160u);  // measured (this test): 181, 168 of them also by brute force (0.93)
+  EXPECT_GE(static_cast<double>(common.size()), 0.9 * static_cast<double>(a.size()));
 }
 
 }  // namespace

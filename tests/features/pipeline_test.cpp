@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "dataset/load.h"
-#include "pipeline/match_quality.h"
-#include "pipeline/pair_matching.h"
 #include "geometry/angles.h"
 #include "homing/comparison.h"
+#include "pipeline/match_quality.h"
+#include "pipeline/pair_matching.h"
 #include "sim/views.h"
 #include "sim_views.h"
 #include "testing.h"
@@ -36,9 +37,11 @@ TEST(PairMatching, MostMatchesOfALabPairAreCorrect) {
   const PairMatches p =
       matchViews(testing::simView("lab", spec, home), testing::simView("lab", spec, current), upright(), nullptr);
   const MatchGrades g = gradeMatches(p, home, current);
-  EXPECT_GE(p.result.kept(), 30);
+  std::printf("[ measured ] lab strip pair: %d kept, %d correct, %d wrong\n", p.result.kept(), g.correct, g.wrong);
+  // Measured (this test): 390 kept, 389 correct.
+  EXPECT_GE(p.result.kept(), 370);
   EXPECT_EQ(static_cast<size_t>(p.result.kept()), p.correspondences.size());
-  EXPECT_GE(g.correctShare(), 0.9) << g.correct << " correct, " << g.wrong << " wrong";
+  EXPECT_GE(g.correctShare(), 0.99) << g.correct << " correct, " << g.wrong << " wrong";
   // Grading is not trivially generous: swap current features and most become wrong.
   PairMatches swapped = p;
   std::rotate(swapped.correspondences.begin(), swapped.correspondences.begin() + 7, swapped.correspondences.end());
@@ -89,20 +92,29 @@ TEST(EndToEnd, LabStereoHomesFromEveryCell) {
     for (const auto& r : runMethods(homingInput(p, home, c, ds), {"hsv", "rhsv", "rigid"}, {}, truth)) {
       ASSERT_TRUE(r.vector.ok()) << r.method << " from " << c.id << ": " << r.vector.reason;
       errors[r.method].push_back(*r.errors->direction);
-      if (r.method == "rigid") {
-        EXPECT_LT(*r.errors->direction, deg2rad(5.0)) << c.id;
-        EXPECT_LT(*r.errors->distance, 0.1) << c.id;
+      if (r.method == "rigid") {  // measured (this test): at most 0.101 deg and 0.0013 m
+        std::printf("[ measured ] lab-stereo rigid %s: direction %.3f deg, distance %.4f m\n", c.id.c_str(),
+                    rad2deg(*r.errors->direction), *r.errors->distance);
+        EXPECT_LT(*r.errors->direction, deg2rad(0.15)) << c.id;
+        EXPECT_LT(*r.errors->distance, 0.003) << c.id;
       }
     }
   }
   ASSERT_EQ(errors["hsv"].size(), 8u);
-  // HSV and RHSV steer qualitatively home (docs/algorithms.md: their direction is a control law, not
-  // an estimate of the bearing, so only a loose bound is fair).
-  EXPECT_LT(median(errors["hsv"]), deg2rad(45.0));
-  EXPECT_LT(median(errors["rhsv"]), deg2rad(45.0));
+  for (const auto& [m, e] : errors)
+    std::printf("[ measured ] lab-stereo %s: median direction %.2f deg, worst %.2f deg\n", m.c_str(),
+                rad2deg(median(e)), rad2deg(*std::max_element(e.begin(), e.end())));
+  // HSV and RHSV steer home (docs/algorithms.md: their direction is a control law, not an
+  // estimate of the bearing: from a sideways cell they turn first, about 90 degrees off).
+  // Measured (this test): median 44.48 deg for both, worst 93.00 (hsv) and 92.87 (rhsv).
+  for (const char* m : {"hsv", "rhsv"}) {
+    EXPECT_LT(median(errors[m]), deg2rad(45.0)) << m;
+    EXPECT_LT(*std::max_element(errors[m].begin(), errors[m].end()), deg2rad(93.5)) << m;
+  }
 }
 
-// The rolled home: RHSV's tilt compensation should do better than HSV on the same matches.
+// The rolled home costs matches, not correctness (README, "Features"): RHSV's levelling cannot
+// bring the lost matches back, so both methods end up alike and no worse than measured.
 TEST(EndToEnd, LabStereoRolledHome) {
   const Dataset ds = loadDataset(test::sourceRoot() / "datasets/lab-stereo");
   const Snapshot& home = *ds.find("home-rolled");
@@ -116,12 +128,17 @@ TEST(EndToEnd, LabStereoRolledHome) {
     hsv += *rows[0].errors->direction;
     rhsv += *rows[1].errors->direction;
   }
-  EXPECT_LE(rhsv, hsv + deg2rad(2.0));
+  std::printf("[ measured ] rolled home, summed direction error: hsv %.2f deg, rhsv %.2f deg\n", rad2deg(hsv),
+              rad2deg(rhsv));
+  // Measured (this test): summed direction error hsv 195.59 deg, rhsv 195.58 deg.
+  EXPECT_LT(std::abs(rhsv - hsv), deg2rad(0.5));
+  EXPECT_LT(hsv, deg2rad(197.0));
+  EXPECT_LT(rhsv, deg2rad(197.0));
 }
 
 // Real data: all ordered pairs of five hand-held RGB-D frames (ground truth projected onto
-// the ground plane, no IMU). Measured: rigid median direction error 4.7 degrees, heading 0.9
-// (README); the bounds leave margin and fail if the pipeline regresses.
+// the ground plane, no IMU). Measured (this test): rigid median direction error 4.71 degrees,
+// heading 0.89 (README); the bounds leave 10 %.
 TEST(RealData, RgbdOffice5RigidDirectionAndHeading) {
   HL_REQUIRE_SHARED(root, "rgbd-office-5");
   const Dataset ds = loadDataset(root);
@@ -140,8 +157,10 @@ TEST(RealData, RgbdOffice5RigidDirectionAndHeading) {
       heading.push_back(*r.errors->heading_change);
     }
   ASSERT_EQ(direction.size(), 20u);
-  EXPECT_LT(median(direction), deg2rad(10.0));
-  EXPECT_LT(median(heading), deg2rad(2.0));
+  std::printf("[ measured ] rgbd-office-5 rigid: median direction %.2f deg, heading %.2f deg\n",
+              rad2deg(median(direction)), rad2deg(median(heading)));
+  EXPECT_LT(median(direction), deg2rad(5.2));
+  EXPECT_LT(median(heading), deg2rad(1.0));
 }
 
 }  // namespace
