@@ -172,7 +172,7 @@ TEST(FieldSummary, KnownErrors) {
   EXPECT_NEAR(rad2deg(*s.aae_mean), 11.5, 1e-9);    // mean of 0..23
   EXPECT_NEAR(rad2deg(*s.aae_median), 11.5, 1e-9);  // between 11 and 12
   EXPECT_NEAR(rad2deg(*s.aae_p90), 20.7, 1e-9);     // 0.9 * 23 (linear interpolation)
-  EXPECT_GT(*s.return_ratio, 0.9);
+  EXPECT_DOUBLE_EQ(*s.return_ratio, 1.0);  // errors up to 23 degrees: every walk gets home
 }
 
 // A 7 x 1 corridor with home in the middle: walks are easy to follow by hand.

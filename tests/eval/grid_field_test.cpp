@@ -112,16 +112,18 @@ TEST_F(GridFieldTest, RoomFieldRowsAndQuality) {
   ASSERT_EQ(sums.size(), o.methods.size());
   for (const auto& s : sums) {
     SCOPED_TRACE(s.method);
-    std::printf("[ measured ] room-panorama home %s %-15s AAE %.1f deg (median %.1f, p90 %.1f), RR %.3f, failed %d\n",
+    std::printf("[ measured ] room-panorama home %s %-15s AAE %.2f deg (median %.2f, p90 %.2f), RR %.3f, failed %d\n",
                 kRoomHome, s.method.c_str(), rad2deg(s.aae_mean.value_or(-1)), rad2deg(s.aae_median.value_or(-1)),
                 rad2deg(s.aae_p90.value_or(-1)), s.return_ratio.value_or(-1), s.failed);
     EXPECT_EQ(s.cells, 169);
-    EXPECT_LT(s.failed, 17);  // at most a tenth of the cells
+    // Measured (this test): no cell failed, every return ratio 1, AAE argyros 5.13 deg, alv
+    // 7.34, goedeme-ransac 0.70. The bounds allow 10 % more (a random field has 90 degrees).
+    const std::map<std::string, double> measured{{"argyros", 5.13}, {"alv", 7.34}, {"goedeme-ransac", 0.70}};
+    ASSERT_TRUE(measured.count(s.method));
+    EXPECT_EQ(s.failed, 0);
     ASSERT_TRUE(s.aae_mean && s.return_ratio);
-    // A field of random directions has an AAE of 90 degrees; these methods must be far better.
-    EXPECT_LT(rad2deg(*s.aae_mean), 30.0);
-    EXPECT_GE(*s.return_ratio, 0.8);
-    EXPECT_LE(*s.return_ratio, 1.0);
+    EXPECT_LT(rad2deg(*s.aae_mean), 1.1 * measured.at(s.method));
+    EXPECT_DOUBLE_EQ(*s.return_ratio, 1.0);
   }
 }
 
@@ -136,28 +138,32 @@ TEST_F(GridFieldTest, LabStereoHomeOffTheGrid) {
   ASSERT_EQ(sums.size(), 3u);
   for (const auto& s : sums) {
     SCOPED_TRACE(s.method);
-    std::printf("[ measured ] lab-stereo home %-6s AAE %.1f deg (median %.1f, p90 %.1f), RR %.3f, failed %d\n",
+    std::printf("[ measured ] lab-stereo home %-6s AAE %.2f deg (median %.2f, p90 %.2f), RR %.3f, failed %d\n",
                 s.method.c_str(), rad2deg(s.aae_mean.value_or(-1)), rad2deg(s.aae_median.value_or(-1)),
                 rad2deg(s.aae_p90.value_or(-1)), s.return_ratio.value_or(-1), s.failed);
     EXPECT_EQ(s.failed, 0);
     ASSERT_TRUE(s.aae_mean);
     ASSERT_TRUE(s.return_ratio);
-    EXPECT_GE(*s.return_ratio, 0.0);
-    EXPECT_LE(*s.return_ratio, 1.0);
+    EXPECT_DOUBLE_EQ(*s.return_ratio, 1.0);  // measured (this test): 1 for all three
   }
   // HSV and RHSV are rotate-then-drive controllers (homing/hsv.h): with no rotation between
   // the views they drive along the robot's x axis, forwards or backwards. Such a field errs
   // by 45 degrees on the diagonal cells, 90 on the two off-axis ones and 0 on the axis:
-  // an AAE of 45 degrees on this grid.
+  // an AAE of 45 degrees on this grid. Measured (this test): every direction within 3.0 degrees
+  // of the axis; AAE 45.28 (hsv) and 45.26 (rhsv), rigid 0.07.
+  double off_axis = 0;
   for (const auto& r : rows)
     if (r.method != "rigid") {
       ASSERT_TRUE(r.direction) << r.current;
-      EXPECT_LT(std::min(std::abs(*r.direction), kPi - std::abs(*r.direction)), deg2rad(5.0)) << r.current;
+      const double off = std::min(std::abs(*r.direction), kPi - std::abs(*r.direction));
+      off_axis = std::max(off_axis, off);
+      EXPECT_LT(off, deg2rad(3.5)) << r.current;
     }
-  EXPECT_NEAR(rad2deg(*sums[0].aae_mean), 45.0, 5.0);
-  EXPECT_NEAR(rad2deg(*sums[1].aae_mean), 45.0, 5.0);
-  // The structure-based baseline recovers the planar motion from depth: a few degrees.
-  EXPECT_LT(rad2deg(*sums[2].aae_mean), 5.0);
+  std::printf("[ measured ] lab-stereo hsv and rhsv: at most %.2f deg off the x axis\n", rad2deg(off_axis));
+  EXPECT_NEAR(rad2deg(*sums[0].aae_mean), 45.0, 0.5);
+  EXPECT_NEAR(rad2deg(*sums[1].aae_mean), 45.0, 0.5);
+  // The structure-based baseline recovers the planar motion from depth.
+  EXPECT_LT(rad2deg(*sums[2].aae_mean), 0.1);
   EXPECT_DOUBLE_EQ(*sums[2].return_ratio, 1.0);
 }
 
