@@ -70,7 +70,7 @@ TEST_F(FieldCommand, WritesCsvJsonAndPlotsPerHomeAndMethod) {
   const auto j = nlohmann::json::parse(test::readText(tmp_.path() / "res" / "lab.json"));
   ASSERT_EQ(j["summaries"].size(), 2u);
   EXPECT_EQ(j["summaries"][1]["method"], "rigid");
-  EXPECT_LT(j["summaries"][1]["aae_mean_deg"].get<double>(), 5.0);
+  EXPECT_LT(j["summaries"][1]["aae_mean_deg"].get<double>(), 0.1);  // measured (eval_field_test): 0.07
   EXPECT_EQ(j["options"]["homes"], nlohmann::json::array({"home"}));
   EXPECT_EQ(j["options"]["view"], "strip");
   EXPECT_FALSE(j["options"].contains("shard"));
@@ -100,9 +100,9 @@ TEST_F(FieldCommand, RoomPanoramaOneHomeOneMethodJson) {
   ASSERT_EQ(j["summaries"].size(), 1u);
   const auto& s = j["summaries"][0];
   EXPECT_EQ(s["cells"], 169);
-  EXPECT_LT(s["aae_mean_deg"].get<double>(), 30.0);  // a random field has 90
-  EXPECT_GE(s["return_ratio"].get<double>(), 0.8);
-  EXPECT_LE(s["return_ratio"].get<double>(), 1.0);
+  // Measured (eval_field_test, the same field): AAE 5.13 deg, return ratio 1.
+  EXPECT_LT(s["aae_mean_deg"].get<double>(), 5.65);
+  EXPECT_EQ(s["return_ratio"].get<double>(), 1.0);
   const auto rows = readRows(out);
   ASSERT_EQ(rows.size(), 169u);
   const size_t with_direction =

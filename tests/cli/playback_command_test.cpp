@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -45,14 +46,16 @@ TEST(PlaybackCommand, WorldRunWritesTrajectoryJsonAndPlot) {
   EXPECT_EQ(t.rows.size(), j["steps"].get<size_t>());
   EXPECT_NEAR(csvNumber(t, t.rows[0], 1, "x_m"), -0.9, 1e-9);
   EXPECT_EQ(csvText(t.rows[0], 8), "ok");
-  EXPECT_GT(csvNumber(t, t.rows[0], 10, "matches"), 20);
+  EXPECT_GT(csvNumber(t, t.rows[0], 10, "matches"), 240);  // measured (this command): 259
   // 16 sonar ranges.
   const std::string sonar = csvText(t.rows[0], 25);
   EXPECT_EQ(std::count(sonar.begin(), sonar.end(), ';'), 15);
 
   EXPECT_EQ(j["method"], "hsv");
   EXPECT_EQ(j["environment"], "world lab (seed 1)");
-  EXPECT_LT(j["final_error_m"].get<double>(), j["start_error_m"].get<double>());
+  // Measured (this command): from 0.906 m to 0.310 m in 2 steps, then the stop rule.
+  EXPECT_NEAR(j["start_error_m"].get<double>(), std::hypot(0.9, 0.1), 1e-9);
+  EXPECT_LT(j["final_error_m"].get<double>(), 0.35);
   EXPECT_EQ(j["collisions"], 0);
   EXPECT_EQ(j["options"]["world"], "lab");
   EXPECT_EQ(j["options"]["view_size"], "160x120");
@@ -74,7 +77,8 @@ TEST(PlaybackCommand, GridDatabaseRunFromASnapshotId) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["environment"], "dataset room-panorama");
-  EXPECT_LT(j["final_error_m"].get<double>(), j["start_error_m"].get<double>());
+  // Measured (this command): from 1.921 m to 0.147 m in 6 steps.
+  EXPECT_LT(j["final_error_m"].get<double>(), 0.17);
   const CsvTable t = parseCsv(test::readText(dir / "trajectory.csv"), "trajectory.csv");
   ASSERT_FALSE(t.rows.empty());
   EXPECT_EQ(csvText(t.rows[0], 7), "g_1_3");  // the image shown at the start
