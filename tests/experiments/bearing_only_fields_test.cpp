@@ -46,12 +46,19 @@ const std::vector<std::string> kFast = {"alv", "grad-aw", "grad-nw", "grad-kw"};
 
 TEST(BearingOnlyFields, WithoutErrorsAllMethodsLeadHome) {
   const Rows r = run("landmarks", kFast, 10);
+  // Measured (this test): the worst method's mean difference to the ideal field is 22.48 deg
+  // with 5 landmarks, 10.06 with 25 and 4.68 with 100 (grad-nw each time); every target within
+  // 1 mm of home. The bounds allow 10 % more: well below 90, the fields are convex.
+  const std::map<double, double> worst{{5.0, 22.48}, {25.0, 10.06}, {100.0, 4.68}};
+  double lowest_return = 1.0;
   for (const auto& m : kFast)
-    for (double n : {5.0, 25.0, 100.0}) {
-      EXPECT_LT(ideal(r, m, n), 30.0) << m << " " << n;  // well below 90: convex
-      EXPECT_LT(target(r, m, n), 0.1) << m << " " << n;  // the target is home
-      EXPECT_GT(r.at({m, n}).return_ratio, 0.95) << m << " " << n;
+    for (const auto& [n, bound] : worst) {
+      EXPECT_LT(ideal(r, m, n), 1.1 * bound) << m << " " << n;
+      EXPECT_LT(target(r, m, n), 0.005) << m << " " << n;  // the target is home
+      lowest_return = std::min(lowest_return, r.at({m, n}).return_ratio);
     }
+  std::printf("[ measured ] lowest return ratio %.4f\n", lowest_return);
+  EXPECT_GT(lowest_return, 0.98);  // measured (this test): 0.9883
   // More landmarks, more alike fields (Fig. 3): pairwise differences shrink.
   for (const auto& m : kFast) EXPECT_LT(r.at({m, 100.0}).pair_deg->mean, r.at({m, 5.0}).pair_deg->mean) << m;
 }
@@ -81,13 +88,15 @@ TEST(BearingOnlyFields, CompassNumbersReadAsVarianceOrSd) {
 // reading the largest noise is 4 degrees, where the methods lie closer together).
 TEST(BearingOnlyFields, WithCompassNoiseOnlineAlvIsBestAndGradientAwClose) {
   const Rows r = run("compass", kFast, 16, 0, 0.5, CompassReading::Sd);
-  for (const auto& m : kFast) EXPECT_GT(ideal(r, m, 16), ideal(r, m, 0) + 2.0) << m;  // noise hurts everyone
+  // Noise hurts everyone: measured (this test) 9.5 (alv) to 32.3 deg (grad-nw) worse at sd 16.
+  for (const auto& m : kFast) EXPECT_GT(ideal(r, m, 16), ideal(r, m, 0) + 8.0) << m;
   for (double sd : {10.0, 16.0}) {
     for (const char* other : {"grad-nw", "grad-kw"}) {
       EXPECT_LT(ideal(r, "alv", sd), ideal(r, other, sd)) << other << " at " << sd;
       EXPECT_LT(ideal(r, "grad-aw", sd), ideal(r, other, sd)) << other << " at " << sd;  // "clearly inferior"
     }
-    EXPECT_LT(ideal(r, "grad-aw", sd), 1.5 * ideal(r, "alv", sd)) << sd;  // "almost as good"
+    // "Almost as good": measured (this test) 1.23 (sd 10) and 1.32 (sd 16) times alv's.
+    EXPECT_LT(ideal(r, "grad-aw", sd), 1.4 * ideal(r, "alv", sd)) << sd;
   }
 }
 
@@ -111,7 +120,8 @@ TEST(BearingOnlyFields, WithBothErrorsGradientNwStaysAheadOfGradientAw) {
     EXPECT_LT(ideal(r, "grad-nw", w), ideal(r, "grad-aw", w)) << w;
     EXPECT_LT(target(r, "grad-nw", w), target(r, "grad-aw", w)) << w;
   }
-  for (const auto& m : kFast) EXPECT_GT(ideal(r, m, 40), ideal(r, m, 0)) << m;  // wrong matches still hurt
+  // Wrong matches still hurt: measured (this test) 11.6 (grad-nw) to 42.1 deg (grad-aw) worse at 40 %.
+  for (const auto& m : kFast) EXPECT_GT(ideal(r, m, 40), ideal(r, m, 0) + 10.0) << m;
 }
 
 TEST(BearingOnlyFields, SameBytesForAnyThreadCount) {

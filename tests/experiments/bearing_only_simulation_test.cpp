@@ -110,7 +110,7 @@ TEST(BearingOnlySimulation, PerfectDataGivesNearIdealFieldsThatLeadHome) {
   o.grid_step = 0.5;  // 21 x 21 cells keep the test fast; the field is the same function
   ImpliedTargetOptions every_2m;
   every_2m.start_stride = 4;
-  std::vector<double> diff(names.size(), 0.0);
+  std::vector<double> diff(names.size(), 0.0), farthest(names.size(), 0.0);
   const int layouts = 8;
   for (int t = 0; t < layouts; ++t) {
     const BearingOnlyScenario s = makeBearingOnlyScenario(o, 100 + static_cast<std::uint64_t>(t));
@@ -121,12 +121,19 @@ TEST(BearingOnlySimulation, PerfectDataGivesNearIdealFieldsThatLeadHome) {
       // Without errors the bearings match only at home: every field's sink is home.
       const auto target = impliedTarget(fields[m], {0, 0}, every_2m);
       ASSERT_TRUE(target.has_value());
-      EXPECT_LT(target->distance, 0.1) << names[m] << " layout " << t;
+      farthest[m] = std::max(farthest[m], target->distance);
+      EXPECT_LT(target->distance, 0.01) << names[m] << " layout " << t;  // measured: 0.5 mm
     }
   }
   for (size_t m = 0; m < names.size(); ++m) {
-    std::printf("[ measured ] perfect data, %s: %.2f deg from the ideal field\n", names[m].c_str(), diff[m]);
-    EXPECT_LT(diff[m], 20.0) << names[m];  // the equal distance bias only: "well below 90 degrees"
+    std::printf("[ measured ] perfect data, %s: %.2f deg from the ideal field, target at most %.4f m from home\n",
+                names[m].c_str(), diff[m], farthest[m]);
+  }
+  // The equal distance bias only ("well below 90 degrees"). Measured (this test): alv 4.81,
+  // grad-aw 5.87, grad-nw 7.78, grad-kw 6.37 degrees; the bounds allow 10 % more.
+  const std::vector<double> measured = {4.81, 5.87, 7.78, 6.37};
+  for (size_t m = 0; m < names.size(); ++m) {
+    EXPECT_LT(diff[m], 1.1 * measured[m]) << names[m];
   }
 }
 

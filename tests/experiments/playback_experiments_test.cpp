@@ -194,6 +194,55 @@ std::string testName(const ::testing::TestParamInfo<std::string>& p) {
 INSTANTIATE_TEST_SUITE_P(PlaybackExperiments, Structure,
                          ::testing::Values("rhsv-tilt", "rhsv-clutter", "omni-structure"), testName);
 
+// What the runs achieve at this size, per condition: the mean final error at most 10 % (plus
+// 10 mm) above what was measured, at least as many trials reached home and no more collisions.
+// Measured (this program, the summaries it prints). Sizes this small say nothing about the
+// papers' comparisons (the README's tables are the full runs); they catch a regression.
+struct Outcome {
+  const char* experiment;
+  const char* condition;
+  double mean_mm;
+  int reached, collided;
+};
+constexpr Outcome kMeasured[] = {
+    {"rhsv-tilt", "hsv-level", 291, 2, 0},
+    {"rhsv-tilt", "hsv-rolled", 414, 1, 0},
+    {"rhsv-tilt", "rhsv-rolled", 462, 1, 0},
+    {"rhsv-tilt", "hsv-level-any", 1255, 0, 0},
+    {"rhsv-tilt", "hsv-rolled-any", 1303, 0, 0},
+    {"rhsv-tilt", "rhsv-rolled-any", 1281, 0, 0},
+    {"rhsv-clutter", "hsv", 2138, 0, 1},
+    {"rhsv-clutter", "rhsv", 1572, 0, 1},
+    {"rhsv-clutter", "rhsv-body", 1339, 0, 0},
+    {"omni-structure", "structureless", 9, 2, 0},
+    {"omni-structure", "structure-based", 17, 2, 0},
+};
+
+TEST(PlaybackExperiments, OutcomesAtSmallSizeAsMeasured) {
+  for (const Outcome& m : kMeasured) {
+    SCOPED_TRACE(std::string(m.experiment) + " " + m.condition);
+    const auto rows = rowsOf(ran(m.experiment), m.condition);
+    ASSERT_EQ(rows.size(), static_cast<size_t>(kTrials));
+    double mean = 0;
+    int reached = 0, collided = 0;
+    for (const TrialRow* row : rows) {
+      mean += row->error_mm / kTrials;
+      reached += row->reached;
+      collided += row->collisions > 0;
+    }
+    EXPECT_LT(mean, 1.1 * m.mean_mm + 10.0);
+    EXPECT_GE(reached, m.reached);
+    EXPECT_LE(collided, m.collided);
+  }
+  // Near the axis (rhsv-tilt) and in omni-structure every run ends nearer home than it started.
+  for (const char* name : {"rhsv-tilt", "omni-structure"})
+    for (const auto& row : ran(name).rows) {
+      if (row.condition.ends_with("-any")) continue;
+      EXPECT_LT(row.error_mm, 1000.0 * std::hypot(row.start.x - row.home.x, row.start.y - row.home.y))
+          << name << " " << row.condition << " trial " << row.trial;
+    }
+}
+
 TEST(RhsvTilt, RolledConditionsHaveARolledHomeAndTheMethodsCompared) {
   const Ran& r = ran("rhsv-tilt");
   for (const TrialRow* row : rowsOf(r, "hsv-level")) {
