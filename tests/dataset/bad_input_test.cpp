@@ -8,10 +8,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "dataset_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

@@ -3,9 +3,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

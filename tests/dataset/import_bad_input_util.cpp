@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "import_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl::test {
 namespace {

@@ -1,11 +1,11 @@
 // Bielefeld-style grids, written from the simulator's room-grid (10 x 17 cells at 0.3 m).
 #include <gtest/gtest.h>
 
-#include "util/errors.h"
 #include "dataset/import_bielefeld.h"
 #include "dataset/load.h"
 #include "import_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

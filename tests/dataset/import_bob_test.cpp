@@ -1,12 +1,12 @@
 // BoB robotics ImageDatabase: the two real samples and written variants.
 #include <gtest/gtest.h>
 
-#include "util/errors.h"
 #include "dataset/import_bob.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"
 #include "import_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

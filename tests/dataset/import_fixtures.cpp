@@ -8,12 +8,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dataset/image_io.h"
-#include "util/yaml_util.h"
 #include "geometry/angles.h"
 #include "sim/render.h"
 #include "sim/views.h"
 #include "sim/world.h"
 #include "testing.h"
+#include "util/yaml_util.h"
 
 namespace hl::test {
 

@@ -3,7 +3,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "util/errors.h"
 #include "dataset/import_omni.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"
@@ -12,6 +11,7 @@
 #include "sim/views.h"
 #include "sim/world.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -49,7 +49,7 @@ TEST(ImportOmni, UnwrappedMatchesSimulatorPanorama) {
     const View sim = render(world, pano, poses[i], {2, 1});
     const double c = ncc(views[1].image, sim.image);
     std::cout << "[ measured ] unwrapped omni vs simulated panorama, pose " << i << ": NCC " << c << "\n";
-    EXPECT_GT(c, 0.9);
+    EXPECT_GT(c, 0.94);  // measured (this test): 0.946 and 0.947
   }
   EXPECT_TRUE(validateDataset(ds).ok());
   EXPECT_EQ(test::snapshotFiles(dir), before);

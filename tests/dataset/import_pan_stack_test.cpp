@@ -2,11 +2,12 @@
 // into a stereo strip that must equal the simulator's own strip of the same spec.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 
 #include <opencv2/core.hpp>
 
-#include "util/errors.h"
 #include "dataset/import_pan_stack.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"
@@ -14,6 +15,7 @@
 #include "sim/render.h"
 #include "sim/world.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -41,9 +43,7 @@ void expectMatchesSimulator(const test::PanStackLayout& layout, double f_times_b
     const Pose truth = test::panStackPose(s.cell->i, s.cell->j);
     EXPECT_NEAR(s.ground_truth->x, truth.x, 1e-12);
     const View sim = render(world, spec, truth, {1, 1});
-    cv::Mat diff;
-    cv::absdiff(views[0].image, sim.image, diff);
-    EXPECT_LT(cv::mean(diff)[0], 1.0) << s.id;
+    EXPECT_EQ(cv::norm(views[0].image, sim.image, cv::NORM_INF), 0.0) << s.id;  // measured: identical
     int compared = 0, bad = 0;
     for (int r = 0; r < sim.depth.rows; ++r)
       for (int c = 0; c < sim.depth.cols; ++c) {

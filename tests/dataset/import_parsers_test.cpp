@@ -2,7 +2,6 @@
 // tables, TUM lists. Inputs that fuzzing found are kept here as regression tests.
 #include <gtest/gtest.h>
 
-#include "util/errors.h"
 #include "dataset/import_bob.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_opencv_yaml.h"
@@ -11,6 +10,7 @@
 #include "dataset/import_text.h"
 #include "dataset/import_tum.h"
 #include "dataset/native_format.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "util/errors.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_imu.h"
 #include "dataset/import_rgbd_poses.h"
@@ -15,6 +14,7 @@
 #include "geometry/angles.h"
 #include "import_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -91,8 +91,8 @@ TEST(ImportRgbdPoses, OfficeDepthOfOneFrameReappearsInTheNextThroughTheTruthPose
     std::nth_element(rel.begin(), rel.begin() + static_cast<long>(rel.size() / 2), rel.end());
     std::printf("[ measured ] frame %d -> %d: median depth disagreement %.2f %% over %zu pixels\n", a + 1, b + 1,
                 100 * rel[rel.size() / 2], rel.size());
-    // Measured 0.75 and 1.3 %; with the two poses swapped 14 and 41 %.
-    EXPECT_LT(rel[rel.size() / 2], 0.03) << a << " -> " << b;
+    // Measured (this test): 0.75 and 1.32 %; with the two poses swapped 14 and 41 %.
+    EXPECT_LT(rel[rel.size() / 2], 0.015) << a << " -> " << b;
   }
 }
 
@@ -125,9 +125,10 @@ TEST(ImportRgbdPoses, OfficeSample) {
   EXPECT_NEAR(p.x, 0.0287837, 1e-9);
   EXPECT_NEAR(p.y, 0.228993, 1e-9);
   EXPECT_NEAR(p.z, -0.00645704, 1e-9);
-  EXPECT_NEAR(rad2deg(p.heading), 13.0, 0.5);
-  EXPECT_LT(std::abs(rad2deg(p.tilt.roll)), 5.0);
-  EXPECT_LT(std::abs(rad2deg(p.tilt.pitch)), 5.0);
+  // Measured (this test): heading 12.983, roll -3.716 and pitch 0.473 degrees.
+  EXPECT_NEAR(rad2deg(p.heading), 12.983, 1e-3);
+  EXPECT_NEAR(rad2deg(p.tilt.roll), -3.716, 1e-3);
+  EXPECT_NEAR(rad2deg(p.tilt.pitch), 0.473, 1e-3);
   const auto views = loadViews(ds, ds.snapshots[2]);
   ASSERT_EQ(views[0].depth.type(), CV_32FC1);
   double mn, mx;

@@ -2,13 +2,15 @@
 // real KITTI pair.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 
-#include "util/errors.h"
 #include "dataset/import_stereo.h"
 #include "dataset/load.h"
 #include "import_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -45,8 +47,8 @@ TEST(ImportStereo, SgbmDepthMatchesSimulatorTruth) {
   const double err = medianRelativeError(views[0].depth, truth, &valid);
   std::cout << "[ measured ] SGBM on simulated stereo (320x240, baseline 0.12 m): median relative depth error " << err
             << ", valid fraction " << valid << "\n";
-  EXPECT_LT(err, 0.05);
-  EXPECT_GT(valid, 0.5);
+  EXPECT_LT(err, 0.02);   // measured (this test): 0.0178
+  EXPECT_GT(valid, 0.8);  // measured (this test): 0.849
   double mn;
   cv::minMaxLoc(views[0].depth, &mn);
   EXPECT_GE(mn, 0.0);  // invalid disparities are 0, never negative or NaN
@@ -65,7 +67,7 @@ TEST(ImportStereo, KittiPair) {
   EXPECT_EQ(stereoDisparities(1241), 160);
   const auto v = loadViews(ds, ds.snapshots[0]);
   const int valid = cv::countNonZero(v[0].depth > 0);
-  EXPECT_GT(valid, v[0].depth.total() / 3);
+  EXPECT_GT(valid, 0.7 * static_cast<double>(v[0].depth.total()));  // measured (this test): 335,777 of 466,616
   double mn, mx;
   cv::minMaxLoc(v[0].depth, &mn, &mx, nullptr, nullptr, v[0].depth > 0);
   EXPECT_GE(mn, 718.856 * 0.573 / 160 - 1e-3);  // nothing nearer than the search range allows

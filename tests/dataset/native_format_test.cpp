@@ -2,12 +2,12 @@
 
 #include <map>
 
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "dataset/native_format.h"
 #include "dataset_fixtures.h"
 #include "geometry/angles.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
