@@ -14,8 +14,8 @@
 #include <QWheelEvent>
 
 #include "dataset/load.h"
-#include "pipeline/pair_matching.h"
 #include "homing/comparison.h"
+#include "pipeline/pair_matching.h"
 #include "testing.h"
 
 namespace hl {

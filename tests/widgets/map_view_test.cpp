@@ -5,6 +5,8 @@
 // when an element is missing, misplaced or miscoloured.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <memory>
 #include <set>
@@ -81,7 +83,7 @@ TEST_F(MapViewTest, RealFieldArrowsInErrorColours) {
   ASSERT_EQ(rows_->size(), 169u);
   int with_direction = 0;
   for (const FieldRow& r : *rows_) with_direction += r.direction ? 1 : 0;
-  ASSERT_GT(with_direction, 100);  // alv works on most of the room
+  ASSERT_GE(with_direction, 165);  // measured (this test): alv gives a direction on all 169 cells
   MapView view;
   view.setDataset(room_);
   view.setHome(indexOf(kHome));
@@ -103,9 +105,12 @@ TEST_F(MapViewTest, RealFieldArrowsInErrorColours) {
     colours.insert(want.rgb());
     if (near(pixelAt(image, headCentroid(t, r, spacing)), want, 3)) ++matched;
   }
-  // A few heads may lie under the legend, the title or the home ring.
-  EXPECT_GE(matched, with_direction * 9 / 10) << matched << " of " << with_direction;
-  EXPECT_GT(colours.size(), 5u);  // the errors differ, so the colours do
+  std::printf("[ measured ] %d arrows, %d heads in their colour, %zu colours\n", with_direction, matched,
+              colours.size());
+  // Measured (this test): every head in its colour (none under the legend, the title or the
+  // home ring at this size), 52 colours.
+  EXPECT_GE(matched, with_direction - 2) << matched << " of " << with_direction;
+  EXPECT_GT(colours.size(), 45u);  // the errors differ, so the colours do
 
   view.clearField();
   EXPECT_EQ(view.fieldArrowCount(), 0);
@@ -114,7 +119,8 @@ TEST_F(MapViewTest, RealFieldArrowsInErrorColours) {
   for (const FieldRow& r : *rows_)
     if (r.direction && near(pixelAt(empty, headCentroid(t, r, spacing)), mapErrorColour(r.error.value_or(kPi)), 3))
       ++still;
-  EXPECT_LT(still, with_direction / 10);
+  std::printf("[ measured ] %d heads' colours left after clearing\n", still);
+  EXPECT_LE(still, 1);  // measured (this test): 0
 }
 
 TEST_F(MapViewTest, HandBuiltFieldColoursAndFailedCrosses) {

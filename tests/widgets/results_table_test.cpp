@@ -4,17 +4,19 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+
 #include <QApplication>
 #include <QClipboard>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
+#include <cstdio>
 
 #include "dataset/load.h"
-#include "pipeline/pair_matching.h"
 #include "geometry/angles.h"
 #include "homing/registry.h"
+#include "pipeline/pair_matching.h"
 #include "testing.h"
 #include "widgets/results_model.h"
 
@@ -133,7 +135,8 @@ TEST(ResultsTable, CsvHasHeaderAndParsesBackTheDirections) {
     EXPECT_DOUBLE_EQ(direction, rad2deg(rows[r].vector.direction));  // full precision
     EXPECT_EQ(rec[ResultsModel::Used].toInt(), rows[r].vector.used);
   }
-  EXPECT_GE(ok_rows, 5) << "most methods should home on this clean simulated pair";
+  std::printf("[ measured ] %d of %zu methods ok\n", ok_rows, rows.size());
+  EXPECT_EQ(ok_rows, static_cast<int>(rows.size())) << "every method homes on this clean simulated pair";  // measured
 }
 
 TEST(ResultsTable, CsvQuotesNotesAndLeavesUnknownsEmpty) {

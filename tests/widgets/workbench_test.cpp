@@ -205,7 +205,8 @@ TEST_F(WorkbenchFixture, FieldDrawsOneArrowPerCellWithoutStallingTheGuiThread) {
   for (const auto& r : window->workbench()->field()) with_direction += r.direction ? 1 : 0;
   EXPECT_EQ(window->workbench()->field().size(), cells);
   EXPECT_EQ(window->mapView()->fieldArrowCount(), with_direction);
-  EXPECT_GT(with_direction, static_cast<int>(cells) / 2);
+  std::printf("[ measured ] %d of %zu cells with a direction\n", with_direction, cells);
+  EXPECT_GE(with_direction, static_cast<int>(cells) - 2);  // measured (this test): 169 of 169
   savePanel(window->mapView(), "map-field");
 }
 
