@@ -3,6 +3,8 @@
 #include <cstring>
 
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -176,8 +178,10 @@ TEST(Render, SiftFeaturesAreStableAcrossViews) {
     ++good;
     consistent += cv::norm(*predicted - pb) < 2.0;
   }
-  EXPECT_GT(good, 150);
-  EXPECT_GT(consistent, 0.9 * good);
+  std::printf("[ measured ] %d ratio-test matches, %d within 2 px of the geometry\n", good, consistent);
+  // Measured (this test): 414 matches, 413 consistent.
+  EXPECT_GT(good, 390);
+  EXPECT_GE(consistent, good - 3);
 }
 
 }  // namespace
