@@ -38,6 +38,7 @@ int runConvert(const std::vector<std::string>& args, Io io) {
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
     const Dataset ds = loadDataset(src, flags.options());
+    reportStaleRemoved("convert", dst, io);
     const JobContext ctx(io.cancel, [&](double f, std::string_view) {
       if (!quiet) io.err << "\rconvert: " << static_cast<int>(f * 100) << " %" << std::flush;
     });

@@ -6,12 +6,21 @@
 
 namespace {
 hl::CancelFlag g_cancel{false};
-extern "C" void onSigint(int) { g_cancel.store(true); }
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void onSignal(int s) {
+  g_signal = s;
+  g_cancel.store(true);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::signal(SIGINT, onSigint);
-  std::signal(SIGTERM, onSigint);
+  // Every terminating signal that can be caught cancels the run, so that its partial outputs
+  // are removed on the way out (SIGKILL cannot be: the next run removes them instead).
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF})
+    std::signal(s, onSignal);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is a write error naming the output, not a silent death
   std::vector<std::string> args(argv, argv + argc);
-  return hl::cli::run(args, {std::cout, std::cerr, &g_cancel});
+  const int rc = hl::cli::run(args, {std::cout, std::cerr, &g_cancel});
+  // Interrupted by a signal: the shell's convention, 128 + its number (130 for Ctrl-C).
+  return rc == hl::cli::kExitInterrupted && g_signal != 0 ? 128 + g_signal : rc;
 }

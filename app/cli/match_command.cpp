@@ -17,6 +17,7 @@
 #include "pipeline/pair_matching.h"
 #include "snapshot_lookup.h"
 #include "util/atomic_file.h"
+#include "util/output_path.h"
 
 namespace hl::cli {
 
@@ -72,6 +73,11 @@ int runMatch(const std::vector<std::string>& args, Io io) {
   try {
     features.flags.apply();
     const Dataset ds = loadDataset(dataset, load.options());
+    for (const auto& [option, path] : {std::pair{"--out", out}, std::pair{"--draw", draw}}) {
+      if (path.empty()) continue;
+      resolveOutput(option, path, OutputUse::FileOrStream);  // before the work: refuses a folder, a socket, ...
+      refuseOutputInside(option, path, ds.root);
+    }
     const Snapshot& home = findSnapshot(ds, home_id, "--home");
     const Snapshot& current = findSnapshot(ds, current_id, "--current");
     auto cache = openCache(features);
@@ -102,12 +108,12 @@ int runMatch(const std::vector<std::string>& args, Io io) {
                        {"current_features", pair.current.size()},
                        {"kept", pair.result.kept()},
                        {"matches", pairJson(pair, grades)}};
-      writeFileAtomic(out, j.dump(1) + "\n");
+      writeOutput(out, j.dump(1) + "\n");
     }
     if (!draw.empty()) {
       MatchDrawing style;
       style.ratio = style.not_mutual = all_lines;
-      writePng(draw, drawMatches(pair, style));
+      writeOutput(draw, encodePng(drawMatches(pair, style), draw));
     }
     return kExitOk;
   } catch (...) {

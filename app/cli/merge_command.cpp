@@ -19,6 +19,7 @@
 #include "experiments/experiments.h"
 #include "parse.h"
 #include "util/atomic_file.h"
+#include "util/output_path.h"
 
 namespace hl::cli {
 
@@ -102,6 +103,11 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
   if (!rr.radius) rr.radius = recorded.radius;
   if (!rr.max_steps) rr.max_steps = recorded.max_steps;
   const Dataset ds = loadDataset(dataset, load.options());
+  refuseOutputInside("--out", out_dir, ds.root);
+  for (const char* name : {"field.csv", "field.json"})
+    for (const auto& f : files)
+      if (pathWithin(std::filesystem::path(out_dir) / name, f))
+        throw std::invalid_argument("--out " + out_dir + ": the merged " + name + " would replace the shard " + f);
   std::vector<FieldRow> rows;
   std::map<long long, std::string> pair_file;
   for (const auto& f : files) {

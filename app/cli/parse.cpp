@@ -5,9 +5,10 @@
 #include <ostream>
 #include <sstream>
 
+#include "homing/registry.h"
+#include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/errors.h"
-#include "homing/registry.h"
 
 namespace hl::cli {
 
@@ -24,6 +25,11 @@ std::optional<int> parseArgs(CLI::App& app, const std::vector<std::string>& args
     return kExitBadInput;
   }
   return std::nullopt;
+}
+
+void reportStaleRemoved(const std::string& command, const std::string& target, Io io) {
+  for (const auto& p : removeStaleSiblings(target))
+    io.err << command << ": removed " << p.string() << ", left by an interrupted run whose process is gone\n";
 }
 
 int reportException(const std::string& command, Io io) {

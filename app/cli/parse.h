@@ -22,6 +22,10 @@ std::optional<int> parseArgs(CLI::App& app, const std::vector<std::string>& args
 // bad input (DatasetError, invalid options, std::invalid_argument) 2, Cancelled 130, else 1.
 int reportException(const std::string& command, Io io);
 
+// Removes what interrupted runs writing `target` left beside it (partial folders and
+// temporaries of processes that are gone), saying so on stderr.
+void reportStaleRemoved(const std::string& command, const std::string& target, Io io);
+
 // "3x4" -> {3, 4}; "1.5,2" -> {1.5, 2}. Throw CLI::ValidationError with the option's name.
 std::pair<int, int> parseSize(const std::string& text, const std::string& option);
 // A progress callback printing "\rLABEL: P % (what)" to `err` when the whole percentage

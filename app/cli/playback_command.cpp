@@ -17,6 +17,7 @@
 #include "playback/playback_option_table.h"
 #include "snapshot_lookup.h"
 #include "util/number_format.h"
+#include "util/output_path.h"
 
 namespace hl::cli {
 
@@ -126,6 +127,7 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
     } else {
       if (!view_size.empty()) throw CLI::ValidationError("--view-size", "applies to --world only");
       ds = std::make_shared<const Dataset>(loadDataset(ds_path, load.options()));
+      refuseOutputInside("--out", out, ds->root);
       r.home_id = findSnapshot(*ds, home_text, "--home").id;
       r.start = datasetPose(*ds, start_text, "--start");
     }

@@ -71,6 +71,7 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       io.err << "\rsimulate: " << what << ", " << static_cast<int>(secs) << " s" << std::flush;
     });
+    reportStaleRemoved("simulate", out, io);
     const size_t n = simulateDataset(r, out, force, ctx);
     if (!quiet) io.err << "\n";
     io.out << "wrote " << n << " snapshots to " << out << "\n";

@@ -263,11 +263,13 @@ cv::Mat readDepth(const fs::path& path, const DepthEncoding& enc, cv::Size expec
   return decodeDepth(raw, enc);
 }
 
-void writePng(const fs::path& path, const cv::Mat& image) {
+std::string encodePng(const cv::Mat& image, const std::string& what) {
   const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 9};
   std::vector<uint8_t> buf;
-  if (!cv::imencode(".png", image, buf, params)) throw std::runtime_error("cannot encode PNG for " + path.string());
-  writeFileAtomic(path, std::string(buf.begin(), buf.end()));
+  if (!cv::imencode(".png", image, buf, params)) throw std::runtime_error("cannot encode PNG for " + what);
+  return std::string(buf.begin(), buf.end());
 }
+
+void writePng(const fs::path& path, const cv::Mat& image) { writeFileAtomic(path, encodePng(image, path.string())); }
 
 }  // namespace hl

@@ -44,7 +44,9 @@ cv::Mat encodeDepth(const cv::Mat& metres, const DepthEncoding& enc);
 cv::Mat decodeDepth(const cv::Mat& raw16, const DepthEncoding& enc);
 
 // Writes a PNG (8-bit image or 16-bit depth) deterministically and atomically (temporary
-// file renamed into place). Throws std::runtime_error.
+// file renamed into place; util/atomic_file.h). Throws std::runtime_error.
 void writePng(const std::filesystem::path& path, const cv::Mat& image);
+// The PNG bytes writePng writes (`what` names the file in the error).
+std::string encodePng(const cv::Mat& image, const std::string& what);
 
 }  // namespace hl

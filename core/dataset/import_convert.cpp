@@ -2,15 +2,21 @@
 
 #include "dataset/load.h"
 #include "dataset/native_format.h"
+#include "util/output_path.h"
 
 namespace hl {
 
 namespace fs = std::filesystem;
 
 void convertToNative(const Dataset& src, const fs::path& dest, bool overwrite, const JobContext& ctx) {
-  std::error_code ec;
-  if (fs::exists(dest, ec) && fs::equivalent(dest, src.root, ec))
-    throw std::invalid_argument("the destination " + dest.string() + " is the source dataset");
+  // Replacing DST must never touch SRC: refuse DST = SRC, DST inside SRC and DST containing SRC.
+  if (pathWithin(dest, src.root))
+    throw std::invalid_argument("the destination " + dest.string() +
+                                (pathWithin(src.root, dest) ? " is" : " is inside") + " the source dataset " +
+                                src.root.string());
+  if (pathWithin(src.root, dest))
+    throw std::invalid_argument("the destination " + dest.string() + " contains the source dataset " +
+                                src.root.string() + ": replacing it would delete the source");
   Dataset meta = src;
   meta.snapshots.clear();
   if (!meta.description.empty()) meta.description += "; ";

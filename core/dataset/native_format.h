@@ -36,7 +36,9 @@ std::string nativeCsv(const Dataset& ds);
 class NativeWriter {
  public:
   // `meta` gives name, views, layout and sonar config; its snapshots are ignored.
-  // Refuses an existing destination unless `overwrite`.
+  // Refuses an existing destination unless `overwrite`, and with it anything but a folder
+  // (a file, a symbolic link). Removes partial folders of `dest` left by processes that no
+  // longer run (staleRemoved() lists them, for the caller to say so).
   NativeWriter(std::filesystem::path dest, Dataset meta, bool overwrite = false);
   ~NativeWriter();
   NativeWriter(const NativeWriter&) = delete;
@@ -48,9 +50,11 @@ class NativeWriter {
   // Writes the tables, then renames the folder into place. After this the dataset exists.
   void commit();
   const std::filesystem::path& partialDir() const { return tmp_; }
+  const std::vector<std::filesystem::path>& staleRemoved() const { return stale_; }
 
  private:
   std::filesystem::path dest_, tmp_;
+  std::vector<std::filesystem::path> stale_;
   Dataset meta_;
   bool overwrite_ = false, committed_ = false;
 };

@@ -7,6 +7,7 @@
 #include "dataset/native_format.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/output_path.h"
 
 namespace hl {
 
@@ -28,12 +29,18 @@ NativeWriter::NativeWriter(fs::path dest, Dataset meta, bool overwrite)
     : dest_(std::move(dest)), meta_(std::move(meta)), overwrite_(overwrite) {
   meta_.snapshots.clear();
   if (dest_.filename().empty()) dest_ = dest_.parent_path();
-  if (fs::exists(dest_) && !overwrite_)
+  std::error_code ec;
+  const fs::file_status existing = fs::symlink_status(dest_, ec);
+  if (fs::exists(existing) && !overwrite_)
     throw std::runtime_error(dest_.string() + " already exists (use --force to replace it)");
+  if (fs::exists(existing) && !fs::is_directory(existing))
+    throw std::invalid_argument(dest_.string() + " is " + fileKind(existing) +
+                                ", not a dataset folder: refusing to replace it, even with --force");
   for (const auto& v : meta_.views)
     if (auto p = v.check(); !p.empty()) throw std::invalid_argument("view '" + v.name + "': " + p);
   const fs::path parent = dest_.has_parent_path() ? dest_.parent_path() : fs::path(".");
   fs::create_directories(parent);
+  stale_ = removeStaleSiblings(dest_);
   tmp_ = parent / ("." + dest_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(tmp_);
   fs::create_directory(tmp_);
@@ -62,13 +69,13 @@ void NativeWriter::add(Snapshot snap, const std::vector<View>& views) {
                                   "': 8-bit image of the spec's size expected");
     ViewFiles f;
     f.image = snap.id + "_" + spec.name + ".png";
-    writePng(tmp_ / f.image, v.image);
+    writeFileNew(tmp_ / f.image, encodePng(v.image, f.image));
     if (spec.has_depth()) {
       if (v.depth.type() != CV_32FC1 || v.depth.size() != spec.imageSize())
         throw std::invalid_argument("snapshot '" + snap.id + "' view '" + spec.name +
                                     "': float depth of the image's size expected");
       f.depth = snap.id + "_" + spec.name + "_depth.png";
-      writePng(tmp_ / f.depth, encodeDepth(v.depth, spec.depth));
+      writeFileNew(tmp_ / f.depth, encodePng(encodeDepth(v.depth, spec.depth), f.depth));
     }
     snap.views.push_back(f);
   }
@@ -78,8 +85,8 @@ void NativeWriter::add(Snapshot snap, const std::vector<View>& views) {
 void NativeWriter::commit() {
   if (committed_) return;
   if (meta_.snapshots.empty()) throw std::runtime_error("refusing to write an empty dataset");
-  writeFileAtomic(tmp_ / "snapshots.csv", nativeCsv(meta_));
-  writeFileAtomic(tmp_ / "dataset.yaml", nativeYaml(meta_));
+  writeFileNew(tmp_ / "snapshots.csv", nativeCsv(meta_));
+  writeFileNew(tmp_ / "dataset.yaml", nativeYaml(meta_));
   if (fs::exists(dest_)) {
     // Replace: move the old one aside first so that a failure leaves one complete copy.
     const fs::path old = tmp_.parent_path() / ("." + dest_.filename().string() + ".old-" + std::to_string(::getpid()));

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "dataset/image_io.h"
 #include "util/atomic_file.h"
+#include "util/output_path.h"
 
 namespace hl {
 
@@ -75,6 +78,20 @@ FieldRun::FieldRun(const Dataset& ds, FieldRequest request) : ds_(ds), r_(std::m
                                 "' must name a file not ending in .json (e.g. field.csv)");
   if (!r_.plot.empty() && r_.plot.extension() != ".svg")
     throw std::invalid_argument("--plot: '" + r_.plot.string() + "' must end in .svg (the PNG goes next to it)");
+  // Before any work: every file this run writes is an ordinary file (or a link to one) outside
+  // the dataset. The per-home plot names share --plot's folder.
+  std::vector<std::pair<std::string, fs::path>> outputs;
+  if (!r_.out.empty())
+    outputs = {
+        {"--out", r_.out}, {"--out's JSON", fieldJsonPath(r_.out)}, {"--out's journal", r_.out.string() + ".journal"}};
+  if (!r_.plot.empty()) {
+    outputs.emplace_back("--plot", r_.plot);
+    outputs.emplace_back("--plot's PNG", withExtension(r_.plot, ".png"));
+  }
+  for (const auto& [option, path] : outputs) {
+    resolveOutput(option, path);
+    refuseOutputInside(option, path, ds_.root);
+  }
   const std::string fingerprint = gridFieldFingerprint(ds_, r_.homes, r_.options);
   if (r_.journal.empty() && !r_.out.empty()) r_.journal = r_.out.string() + ".journal";
   if (r_.journal.empty() && !r_.journal_dir.empty()) r_.journal = r_.journal_dir / (fnv1aHex(fingerprint) + ".journal");

@@ -5,6 +5,7 @@ find_package(nlohmann_json REQUIRED)
 hominglab_add_library(hl_util
   SOURCES
     atomic_file.cpp
+    output_path.cpp
     csv.cpp
     journal.cpp
     number_format.cpp

@@ -6,7 +6,8 @@ add_test(NAME samples_regenerate_bytes_match
   COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_samples.sh $<TARGET_FILE:hominglab-cli> ${HOMINGLAB_SOURCE_ROOT})
 set_tests_properties(samples_regenerate_bytes_match PROPERTIES TIMEOUT 1200 LABELS slow)
 
-# Exit codes of the real executable: SIGINT during simulate gives 130 and leaves nothing.
+# Exit codes of the real executable: SIGINT, SIGTERM, SIGHUP, SIGQUIT during simulate give 128 + the
+# signal and leave nothing; kill -9 debris is removed by the next run.
 add_test(NAME cli_interrupt_leaves_nothing
   COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_interrupt.sh $<TARGET_FILE:hominglab-cli>)
 set_tests_properties(cli_interrupt_leaves_nothing PROPERTIES TIMEOUT 300)
@@ -32,3 +33,7 @@ set_tests_properties(cli_experiment_kill_resumes PROPERTIES TIMEOUT 300)
 # The option tables: every field has a row and survives YAML, JSON and command-line round trips.
 hominglab_add_test(cli_option_tables_test SOURCES option_tables_test.cpp DEPS hl_testing_cli CLI11::CLI11)
 target_include_directories(cli_option_tables_test PRIVATE ${HOMINGLAB_SOURCE_ROOT}/app/cli)
+
+# Outputs never lose data: inside the dataset, convert over its source, stale partial folders,
+# folders and pipes as file outputs (util_test has the path rules themselves).
+hominglab_add_test(cli_output_safety_test SOURCES output_safety_test.cpp DEPS hl_testing_cli)

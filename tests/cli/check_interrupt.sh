@@ -1,21 +1,42 @@
 #!/usr/bin/env bash
-# Sends SIGINT to a running simulate and checks: exit code 130, no dataset, no partial folder.
+# Interrupts a running simulate with each catchable terminating signal and checks: exit code
+# 128 + the signal's number (130 for SIGINT), no dataset, no partial folder. Then kill -9,
+# which cannot be caught, leaves a partial folder: the next run removes it and says so.
 set -u
 cli=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$cli" simulate --world lab --grid 20x20 --spacing 0.1 --views strip --strip-size 160x120 --out "$tmp/ds" 2>"$tmp/err" &
-pid=$!
-# Wait until it has started writing, then interrupt.
-for _ in $(seq 1 200); do
-  ls -A "$tmp" | grep -q partial && break
-  sleep 0.05
+
+start() {
+  "$cli" simulate --world lab --grid 20x20 --spacing 0.1 --views strip --strip-size 160x120 --out "$tmp/ds" 2>"$tmp/err" &
+  pid=$!
+  # Wait until it has started writing.
+  for _ in $(seq 1 200); do
+    ls -A "$tmp" | grep -q partial && return
+    sleep 0.05
+  done
+}
+
+for sig in INT TERM HUP QUIT; do
+  start
+  kill -"$sig" "$pid"
+  wait "$pid"
+  rc=$?
+  want=$((128 + $(kill -l "$sig")))
+  if [ "$rc" -ne "$want" ]; then echo "SIG$sig: expected exit $want, got $rc"; cat "$tmp/err"; exit 1; fi
+  if [ -e "$tmp/ds" ]; then echo "SIG$sig: interrupted simulate left $tmp/ds"; exit 1; fi
+  if ls -A "$tmp" | grep -q partial; then echo "SIG$sig: left a partial folder"; ls -A "$tmp"; exit 1; fi
+  grep -q "interrupted" "$tmp/err" || { echo "SIG$sig: no 'interrupted' message"; cat "$tmp/err"; exit 1; }
+  echo "ok: SIG$sig exits $rc, nothing left behind"
 done
-kill -INT "$pid"
+
+start
+kill -KILL "$pid"
 wait "$pid"
-rc=$?
-if [ "$rc" -ne 130 ]; then echo "expected exit 130, got $rc"; cat "$tmp/err"; exit 1; fi
-if [ -e "$tmp/ds" ]; then echo "interrupted simulate left $tmp/ds"; exit 1; fi
-if ls -A "$tmp" | grep -q partial; then echo "interrupted simulate left a partial folder"; ls -A "$tmp"; exit 1; fi
-grep -q "interrupted" "$tmp/err" || { echo "no 'interrupted' message"; cat "$tmp/err"; exit 1; }
-echo "ok: exit 130, nothing left behind"
+left=$(ls -A "$tmp" | grep partial)
+[ -n "$left" ] || { echo "kill -9 left no partial folder: the test no longer tests the clean-up"; exit 1; }
+"$cli" simulate --world lab --grid 2x2 --spacing 0.1 --views strip --strip-size 160x120 --out "$tmp/ds" >/dev/null 2>"$tmp/err" || {
+  cat "$tmp/err"; exit 1; }
+if ls -A "$tmp" | grep -q partial; then echo "the next run kept $left"; exit 1; fi
+grep -q "removed $tmp/$left, left by an interrupted run" "$tmp/err" || { echo "no message about $left"; cat "$tmp/err"; exit 1; }
+echo "ok: kill -9 debris $left removed by the next run"

@@ -1,5 +1,5 @@
-# core/util: CSV, number text, SVG, statistics, the random generators, journals.
+# core/util: CSV, number text, SVG, statistics, the random generators, journals, output paths.
 hominglab_add_test(util_test
-  SOURCES csv_test.cpp format_test.cpp statistics_test.cpp random_test.cpp journal_test.cpp
+  SOURCES csv_test.cpp format_test.cpp statistics_test.cpp random_test.cpp journal_test.cpp output_path_test.cpp
   DEPS hl_util
   LABELS util)
