@@ -157,8 +157,58 @@ ImageHeader probe(const std::string& head, uintmax_t file_size, const std::strin
 
 }  // namespace
 
+namespace {
+
+// A JPEG cut short decodes without an error (libjpeg fills the rest grey and warns), so the
+// whole marker structure is walked: segments by their lengths, entropy-coded data up to the
+// next marker that is neither a stuffed byte nor a restart, until the end-of-image marker.
+void checkJpegComplete(const std::string& b, const fs::path& name) {
+  size_t pos = 2;  // after SOI
+  const size_t n = b.size();
+  auto truncated = [&](const std::string& where) {
+    return DatasetError(name, 0, "data",
+                        "JPEG file is truncated (" + where + " at byte " + std::to_string(pos) + " of " +
+                            std::to_string(n) + ", no end-of-image marker)");
+  };
+  while (pos + 1 < n) {
+    if (uint8_t(b[pos]) != 0xFF)
+      throw DatasetError(name, 0, "data", "JPEG marker expected at byte " + std::to_string(pos));
+    const uint8_t m = uint8_t(b[pos + 1]);
+    if (m == 0xFF) {  // fill byte
+      ++pos;
+      continue;
+    }
+    if (m == 0xD9) return;                        // EOI
+    if (m == 0x01 || (m >= 0xD0 && m <= 0xD7)) {  // markers without a length
+      pos += 2;
+      continue;
+    }
+    if (pos + 3 >= n) throw truncated("a segment header");
+    const size_t len = be16(b, pos + 2);
+    if (len < 2) throw DatasetError(name, 0, "data", "JPEG segment length is invalid at byte " + std::to_string(pos));
+    if (pos + 2 + len > n) throw truncated("a segment");
+    pos += 2 + len;
+    if (m != 0xDA) continue;
+    // Entropy-coded data after SOS: runs until 0xFF followed by a byte other than 0x00 (a
+    // stuffed 0xFF) or a restart marker.
+    while (pos + 1 < n) {
+      if (uint8_t(b[pos]) == 0xFF) {
+        const uint8_t next = uint8_t(b[pos + 1]);
+        if (next != 0x00 && !(next >= 0xD0 && next <= 0xD7) && next != 0xFF) break;
+      }
+      ++pos;
+    }
+    if (pos + 1 >= n) throw truncated("the image data");
+  }
+  throw truncated("the end of the file");
+}
+
+}  // namespace
+
 ImageHeader probeImageBytes(const std::string& b, const fs::path& name) {
-  return probe(b, b.size(), b.size() >= 12 ? b.substr(b.size() - 12) : b, name);
+  const ImageHeader h = probe(b, b.size(), b.size() >= 12 ? b.substr(b.size() - 12) : b, name);
+  if (h.format == "jpeg") checkJpegComplete(b, name);  // the whole file is at hand here
+  return h;
 }
 
 // Reads only the first 64 KiB and the last 12 bytes: enough for every header and for

@@ -30,7 +30,8 @@ struct ImageHeader {
 
 // Parses the header only. Throws DatasetError for unreadable, unknown or absurd headers.
 ImageHeader probeImage(const std::filesystem::path& path);
-// Same for bytes in memory (used by the fuzz targets and by probeImage).
+// Same for bytes in memory (used by the fuzz targets and by decoding); given the whole file, it
+// also refuses a JPEG cut short (no end-of-image marker), which OpenCV would decode silently.
 ImageHeader probeImageBytes(const std::string& bytes, const std::filesystem::path& name_for_errors);
 
 // 8-bit grey or BGR image. Throws DatasetError.

@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "dataset/image_io.h"
 #include "testing.h"
@@ -56,6 +57,48 @@ TEST(ImageIo, TruncatedPgmIsRefused) {
   } catch (const DatasetError& e) {
     EXPECT_NE(std::string(e.what()).find("limit"), std::string::npos);
   }
+}
+
+// OpenCV decodes a JPEG cut short into a whole image (the rest grey): it must be refused,
+// for baseline, progressive and restart-interval files alike, at any cut.
+TEST(ImageIo, TruncatedJpegIsRefused) {
+  test::TempDir tmp;
+  cv::Mat img(120, 160, CV_8UC3);
+  cv::randu(img, 0, 255);
+  cv::GaussianBlur(img, img, cv::Size(5, 5), 0);
+  const std::vector<std::vector<int>> variants = {
+      {}, {cv::IMWRITE_JPEG_PROGRESSIVE, 1}, {cv::IMWRITE_JPEG_RST_INTERVAL, 4}, {cv::IMWRITE_JPEG_QUALITY, 100}};
+  for (size_t v = 0; v < variants.size(); ++v) {
+    std::vector<uint8_t> buf;
+    ASSERT_TRUE(cv::imencode(".jpg", img, buf, variants[v]));
+    const std::string whole(buf.begin(), buf.end());
+    const auto full = tmp.path() / ("whole" + std::to_string(v) + ".jpg");
+    test::writeText(full, whole);
+    EXPECT_EQ(readImage(full).size(), img.size()) << v;
+    for (double cut : {0.5, 0.9, 0.999}) {
+      const auto part = tmp.path() / ("cut" + std::to_string(v) + ".jpg");
+      const size_t n = static_cast<size_t>(cut * static_cast<double>(whole.size()));
+      test::writeText(part, whole.substr(0, n));
+      if (v == 0) {  // baseline: OpenCV itself returns a whole image
+        ASSERT_FALSE(
+            cv::imdecode(std::vector<uint8_t>(buf.begin(), buf.begin() + static_cast<long>(n)), cv::IMREAD_COLOR)
+                .empty())
+            << "test premise: OpenCV decodes the cut file at " << cut;
+      }
+      try {
+        (void)readImage(part);
+        ADD_FAILURE() << "variant " << v << " cut at " << cut << " was accepted";
+      } catch (const DatasetError& e) {
+        EXPECT_NE(std::string(e.what()).find("JPEG file is truncated"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(part.string()), std::string::npos) << e.what();
+      }
+    }
+  }
+  // Bytes after the end-of-image marker (some cameras append data) are not truncation.
+  std::vector<uint8_t> buf;
+  cv::imencode(".jpg", img, buf);
+  test::writeText(tmp.path() / "trailing.jpg", std::string(buf.begin(), buf.end()) + "EXTRA");
+  EXPECT_EQ(readImage(tmp.path() / "trailing.jpg").size(), img.size());
 }
 
 TEST(ImageIo, GarbageAndEmptyFiles) {
