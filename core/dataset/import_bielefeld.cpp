@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <map>
 
-#include "util/csv.h"
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_side_yaml.h"
 #include "geometry/angles.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 
@@ -106,6 +106,7 @@ Dataset loadBielefeld(const fs::path& dir, const LoadOptions& opt) {
   if (fs::exists(side, ec)) {
     const YamlCtx y{side};
     const YAML::Node root = readSideYaml(y);
+    y.onlyKeys(root, {"spacing_m", "origin_m", "heading_deg", "elevation"}, "");
     if (root["spacing_m"]) spacing = sideSpacing(y, root["spacing_m"], "spacing_m");
     if (root["origin_m"]) {
       const auto o = y.numbers(root["origin_m"], "origin_m", 2, 2);
@@ -113,6 +114,7 @@ Dataset loadBielefeld(const fs::path& dir, const LoadOptions& opt) {
     }
     if (root["heading_deg"]) heading = wrap(deg2rad(y.number(root["heading_deg"], "heading_deg")));
     if (const YAML::Node e = root["elevation"]) {
+      y.onlyKeys(e, {"top_deg", "bottom_deg"}, "elevation");
       const double top = y.number(y.required(e, "top_deg", "elevation.top_deg"), "elevation.top_deg");
       const double bottom = y.number(y.required(e, "bottom_deg", "elevation.bottom_deg"), "elevation.bottom_deg");
       if (!(top > bottom) || top > 90 || bottom < -90) y.fail(e, "elevation", "need -90 <= bottom_deg < top_deg <= 90");

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <map>
 
-#include "util/csv.h"
-#include "util/errors.h"
 #include "dataset/import_opencv_yaml.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/import_text.h"
 #include "geometry/angles.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 

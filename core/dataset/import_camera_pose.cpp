@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "util/errors.h"
 #include "dataset/import_text.h"
+#include "util/errors.h"
 
 namespace hl {
 

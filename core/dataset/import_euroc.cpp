@@ -4,12 +4,12 @@
 #include <cmath>
 #include <map>
 
-#include "util/csv.h"
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_imu.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/import_text.h"
+#include "util/csv.h"
+#include "util/errors.h"
 
 namespace hl {
 

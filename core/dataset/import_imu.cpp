@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dataset/import_text.h"
 #include "util/csv.h"
 #include "util/errors.h"
-#include "dataset/import_text.h"
 
 namespace hl {
 

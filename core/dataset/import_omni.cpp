@@ -93,6 +93,9 @@ Dataset loadOmni(const fs::path& dir, const LoadOptions&) {
   const fs::path side = dir / kOmniSide;
   const YamlCtx y{side};
   const YAML::Node root = readSideYaml(y);
+  y.onlyKeys(root, {"centre_px", "r_inner_px", "r_outer_px", "elevation_deg", "mount", "panorama"}, "");
+  if (const YAML::Node m = root["mount"]) y.onlyKeys(m, {"position_m"}, "mount");
+  if (const YAML::Node p = root["panorama"]) y.onlyKeys(p, {"width", "height"}, "panorama");
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {

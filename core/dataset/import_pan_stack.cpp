@@ -55,6 +55,9 @@ Dataset loadPanStack(const fs::path& dir, const LoadOptions&) {
   const fs::path side = dir / kPanStackSide;
   const YamlCtx y{side};
   const YAML::Node root = readSideYaml(y);
+  y.onlyKeys(root, {"image", "depth", "pans_deg", "intrinsics", "depth_encoding", "grid", "mount"}, "");
+  if (const YAML::Node g = root["grid"]) y.onlyKeys(g, {"spacing_m", "origin_m", "heading_deg"}, "grid");
+  if (const YAML::Node m = root["mount"]) y.onlyKeys(m, {"position_m", "tilt_deg"}, "mount");
   const FilePattern img = pattern(y, root, "image"), dep = pattern(y, root, "depth");
   if (img.has("pan") != dep.has("pan")) y.fail(root["depth"], "depth", "image and depth patterns need the same fields");
   std::vector<double> pans = y.numbers(y.required(root, "pans_deg", "pans_deg"), "pans_deg", 1, 32);

@@ -1,9 +1,9 @@
 #include "dataset/import_rgbd_poses.h"
 
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/import_text.h"
+#include "util/errors.h"
 
 namespace hl {
 
@@ -17,6 +17,7 @@ RgbdCamera readCamera(const fs::path& dir, const LoadOptions& opt, RgbdCamera ca
   if (fs::exists(side, ec)) {
     const YamlCtx y{side};
     const YAML::Node root = readSideYaml(y);
+    y.onlyKeys(root, {"intrinsics", "depth_scale_m", "world"}, "");
     if (root["intrinsics"]) {
       const PinholeIntrinsics k = sideIntrinsics(y, root["intrinsics"], "intrinsics", false);
       cam.k = {k.fx, k.fy, k.cx, k.cy};

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "util/errors.h"
 #include "dataset/import_opencv_yaml.h"
 #include "dataset/import_text.h"
+#include "util/errors.h"
 
 namespace hl {
 
@@ -24,6 +24,7 @@ double positive(const YamlCtx& y, const YAML::Node& n, const std::string& field)
 PinholeIntrinsics sideIntrinsics(const YamlCtx& y, const YAML::Node& n, const std::string& f, bool need_size) {
   if (!n.IsDefined() || !n.IsMap())
     y.fail(n, f, "expected a mapping {fx, fy, cx, cy" + std::string(need_size ? ", width, height}" : "}"));
+  y.onlyKeys(n, {"fx", "fy", "cx", "cy", "width", "height"}, f);
   PinholeIntrinsics k;
   k.fx = positive(y, y.required(n, "fx", f + ".fx"), f + ".fx");
   k.fy = positive(y, y.required(n, "fy", f + ".fy"), f + ".fy");
@@ -41,9 +42,11 @@ DepthEncoding sideDepth(const YamlCtx& y, const YAML::Node& n, const std::string
   DepthEncoding d;
   const std::string enc = y.text(y.required(n, "encoding", f + ".encoding"), f + ".encoding");
   if (enc == "depth16") {
+    y.onlyKeys(n, {"encoding", "scale_m"}, f);
     d.kind = DepthEncoding::Kind::Depth16;
     d.scale = positive(y, y.required(n, "scale_m", f + ".scale_m"), f + ".scale_m");
   } else if (enc == "disparity16") {
+    y.onlyKeys(n, {"encoding", "scale_px", "baseline_m", "focal_px"}, f);
     d.kind = DepthEncoding::Kind::Disparity16;
     d.scale = positive(y, y.required(n, "scale_px", f + ".scale_px"), f + ".scale_px");
     d.baseline = positive(y, y.required(n, "baseline_m", f + ".baseline_m"), f + ".baseline_m");

@@ -6,10 +6,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/safe_path.h"
+#include "util/errors.h"
 
 namespace hl {
 
@@ -71,6 +71,7 @@ Dataset loadStereo(const fs::path& dir, const LoadOptions& opt) {
   if (fs::exists(side, ec)) {
     const YamlCtx y{side};
     const YAML::Node root = readSideYaml(y);
+    y.onlyKeys(root, {"fx", "fy", "cx", "cy", "baseline_m"}, "");
     LoadIntrinsics s;
     s.fx = positive(y, y.required(root, "fx", "fx"), "fx");
     s.fy = root["fy"] ? positive(y, root["fy"], "fy") : s.fx;

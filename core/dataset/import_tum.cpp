@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_imu.h"
 #include "dataset/import_rgbd_poses.h"
 #include "dataset/import_text.h"
 #include "dataset/safe_path.h"
+#include "util/errors.h"
 
 namespace hl {
 

@@ -4,10 +4,10 @@
 
 #include <opencv2/core.hpp>
 
-#include "util/errors.h"
 #include "dataset/image_io.h"
 #include "dataset/import_registry.h"
 #include "dataset/safe_path.h"
+#include "util/errors.h"
 
 namespace hl {
 

@@ -4,11 +4,11 @@
 #include <set>
 #include <sstream>
 
+#include "dataset/native_format.h"
+#include "geometry/angles.h"
 #include "util/csv.h"
 #include "util/errors.h"
-#include "dataset/native_format.h"
 #include "util/yaml_util.h"
-#include "geometry/angles.h"
 
 namespace hl {
 

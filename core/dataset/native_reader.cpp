@@ -2,9 +2,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "util/errors.h"
 #include "dataset/import_text.h"
 #include "dataset/native_format.h"
+#include "util/errors.h"
 
 namespace hl {
 

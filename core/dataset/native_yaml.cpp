@@ -2,10 +2,10 @@
 #include <set>
 #include <sstream>
 
-#include "util/errors.h"
 #include "dataset/native_format.h"
-#include "util/yaml_util.h"
 #include "geometry/angles.h"
+#include "util/errors.h"
+#include "util/yaml_util.h"
 
 namespace hl {
 
@@ -15,14 +15,19 @@ constexpr int kMaxSide = 16384;
 
 ElevationModel parseElevation(const YamlCtx& y, const YAML::Node& n, const std::string& field, int rows) {
   const std::string model = y.text(y.required(n, "model", field + ".model"), field + ".model");
-  if (model == "none") return {};
+  if (model == "none") {
+    y.onlyKeys(n, {"model"}, field);
+    return {};
+  }
   if (model == "linear") {
+    y.onlyKeys(n, {"model", "top_deg", "bottom_deg"}, field);
     const double top = y.number(y.required(n, "top_deg", field + ".top_deg"), field + ".top_deg");
     const double bottom = y.number(y.required(n, "bottom_deg", field + ".bottom_deg"), field + ".bottom_deg");
     if (rows <= 0) y.fail(n, field, "a linear elevation model needs the image height");
     return ElevationModel::linear(deg2rad(top), deg2rad(bottom), rows);
   }
   if (model == "polynomial") {
+    y.onlyKeys(n, {"model", "coefficients_deg"}, field);
     auto c =
         y.numbers(y.required(n, "coefficients_deg", field + ".coefficients_deg"), field + ".coefficients_deg", 1, 12);
     for (double& v : c) v = deg2rad(v);
@@ -31,7 +36,11 @@ ElevationModel parseElevation(const YamlCtx& y, const YAML::Node& n, const std::
   y.fail(n, field + ".model", "expected none, linear or polynomial, got '" + model + "'");
 }
 
-PinholeIntrinsics parseIntrinsics(const YamlCtx& y, const YAML::Node& n, const std::string& f) {
+// `extra`: the other keys the same mapping may hold (a sub-image's pan_deg).
+PinholeIntrinsics parseIntrinsics(const YamlCtx& y, const YAML::Node& n, const std::string& f,
+                                  std::vector<std::string> extra = {}) {
+  for (const char* key : {"width", "height", "fx", "fy", "cx", "cy"}) extra.emplace_back(key);
+  y.onlyKeys(n, extra, f);
   PinholeIntrinsics k;
   k.width = y.integer(y.required(n, "width", f + ".width"), f + ".width", 1, kMaxSide);
   k.height = y.integer(y.required(n, "height", f + ".height"), f + ".height", 1, kMaxSide);
@@ -46,14 +55,19 @@ PinholeIntrinsics parseIntrinsics(const YamlCtx& y, const YAML::Node& n, const s
 DepthEncoding parseDepth(const YamlCtx& y, const YAML::Node& n, const std::string& f) {
   DepthEncoding d;
   const std::string enc = y.text(y.required(n, "encoding", f + ".encoding"), f + ".encoding");
-  if (enc == "none") return d;
+  if (enc == "none") {
+    y.onlyKeys(n, {"encoding"}, f);
+    return d;
+  }
   if (enc == "depth16") {
+    y.onlyKeys(n, {"encoding", "scale_m"}, f);
     d.kind = DepthEncoding::Kind::Depth16;
     d.scale = y.number(y.required(n, "scale_m", f + ".scale_m"), f + ".scale_m");
     if (!(d.scale > 0)) y.fail(n["scale_m"], f + ".scale_m", "must be positive (metres per unit)");
     return d;
   }
   if (enc == "disparity16") {
+    y.onlyKeys(n, {"encoding", "scale_px", "baseline_m", "focal_px"}, f);
     d.kind = DepthEncoding::Kind::Disparity16;
     d.scale = y.number(y.required(n, "scale_px", f + ".scale_px"), f + ".scale_px");
     d.baseline = y.number(y.required(n, "baseline_m", f + ".baseline_m"), f + ".baseline_m");
@@ -76,8 +90,22 @@ ViewSpec parseView(const YamlCtx& y, const YAML::Node& n, const std::string& f) 
   const auto k = viewKindFromString(kind);
   if (!k) y.fail(n["kind"], f + ".kind", "expected panorama, stereo-strip, rgbd, mono or omni-raw, got '" + kind + "'");
   v.kind = *k;
+  std::vector<std::string> keys = {"name", "kind", "mount", "depth"};
+  switch (v.kind) {
+    case ViewKind::Panorama:
+      keys.insert(keys.end(), {"width", "height", "azimuth_left_deg", "clockwise", "elevation"});
+      break;
+    case ViewKind::StereoStrip: keys.emplace_back("sub_images"); break;
+    case ViewKind::Rgbd:
+    case ViewKind::Mono: keys.emplace_back("intrinsics"); break;
+    case ViewKind::OmniRaw:
+      keys.insert(keys.end(), {"width", "height", "centre_px", "r_inner_px", "r_outer_px", "elevation"});
+      break;
+  }
+  y.onlyKeys(n, keys, f);
   if (n["mount"]) {
     const YAML::Node m = n["mount"];
+    y.onlyKeys(m, {"position_m", "pan_deg", "tilt_deg"}, f + ".mount");
     if (m["position_m"]) {
       auto p = y.numbers(m["position_m"], f + ".mount.position_m", 3, 3);
       v.mount.position = {p[0], p[1], p[2]};
@@ -101,7 +129,7 @@ ViewSpec parseView(const YamlCtx& y, const YAML::Node& n, const std::string& f) 
         y.fail(subs, f + ".sub_images", "expected a list of 1 to 32 sub-images");
       for (size_t i = 0; i < subs.size(); ++i) {
         const std::string sf = f + ".sub_images[" + std::to_string(i) + "]";
-        v.strip.sub_images.push_back(parseIntrinsics(y, subs[i], sf));
+        v.strip.sub_images.push_back(parseIntrinsics(y, subs[i], sf, {"pan_deg"}));
         v.strip.pans.push_back(deg2rad(y.number(y.required(subs[i], "pan_deg", sf + ".pan_deg"), sf + ".pan_deg")));
       }
       break;
@@ -135,6 +163,8 @@ Dataset parseYaml(const std::string& text, const std::filesystem::path& file) {
   const YamlCtx y{file};
   const YAML::Node root = y.parse(text);
   if (!root.IsMap()) throw DatasetError(file, 1, "", "expected a YAML mapping at the top level");
+  y.onlyKeys(root, {"format", "format_version", "name", "description", "imu_convention", "layout", "sonar", "views"},
+             "");
   Dataset ds;
   ds.format = "native";
   const std::string fmt = y.text(y.required(root, "format", "format"), "format");
@@ -153,6 +183,10 @@ Dataset parseYaml(const std::string& text, const std::filesystem::path& file) {
   }
   if (const YAML::Node l = root["layout"]; l && !l.IsNull()) {
     const std::string type = y.text(y.required(l, "type", "layout.type"), "layout.type");
+    y.onlyKeys(l,
+               type == "grid" ? std::vector<std::string>{"type", "origin_m", "spacing_m", "size"}
+                              : std::vector<std::string>{"type"},
+               "layout");
     if (type == "grid") {
       GridLayout g;
       auto o = y.numbers(y.required(l, "origin_m", "layout.origin_m"), "layout.origin_m", 2, 2);
@@ -170,6 +204,7 @@ Dataset parseYaml(const std::string& text, const std::filesystem::path& file) {
     }
   }
   if (const YAML::Node s = root["sonar"]; s && !s.IsNull()) {
+    y.onlyKeys(s, {"angles_deg", "half_beam_deg", "max_range_m"}, "sonar");
     auto a = y.numbers(y.required(s, "angles_deg", "sonar.angles_deg"), "sonar.angles_deg", kSonarCount, kSonarCount);
     for (int k = 0; k < kSonarCount; ++k) ds.sonar.angles[static_cast<size_t>(k)] = deg2rad(a[static_cast<size_t>(k)]);
     ds.sonar.half_beam = deg2rad(y.optionalNumber(s, "half_beam_deg", "sonar.half_beam_deg").value_or(15.0));

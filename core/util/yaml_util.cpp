@@ -1,20 +1,78 @@
 #include "util/yaml_util.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "util/csv.h"
 #include "util/errors.h"
 
 namespace hl {
 
+namespace {
+
+std::string keyText(const YAML::Node& k) { return k.IsScalar() ? k.Scalar() : std::string("(not a scalar)"); }
+
+// Edit distance, for suggesting the known key a typo meant.
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+void checkDuplicates(const YamlCtx& y, const YAML::Node& n, const std::string& field, int depth) {
+  if (depth > 64) return;  // yaml-cpp has parsed it already; deeper nesting is not ours
+  if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i) checkDuplicates(y, n[i], field + "[" + std::to_string(i) + "]", depth + 1);
+  } else if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = keyText(it->first);
+      const std::string f = field.empty() ? k : field + "." + k;
+      if (!seen.insert(k).second) y.fail(it->first, f, "key '" + k + "' appears twice in one mapping");
+      checkDuplicates(y, it->second, f, depth + 1);
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node YamlCtx::parse(const std::string& text) const {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw DatasetError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
+  }
+  checkDuplicates(*this, root, "", 0);
+  return root;
+}
+
+void YamlCtx::onlyKeys(const YAML::Node& map, const std::vector<std::string>& known, const std::string& field) const {
+  if (!map.IsMap()) return;  // the caller's shape check names that
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string k = keyText(it->first);
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    std::string best;
+    size_t best_d = 3;  // suggest only close matches
+    for (const auto& c : known)
+      if (const size_t d = editDistance(k, c); d < best_d) best_d = d, best = c;
+    std::string list;
+    for (const auto& c : known) list += (list.empty() ? "" : ", ") + c;
+    fail(it->first, field.empty() ? k : field + "." + k,
+         "unknown key '" + k + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; known: " + list);
   }
 }
 

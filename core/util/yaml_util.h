@@ -3,6 +3,7 @@
 //
 //   hl::YamlCtx y{file};
 //   double s = y.number(node["scale_m"], "depth.scale_m");
+//   y.onlyKeys(node, {"encoding", "scale_m"}, "depth");   // "depth.sacle_m: unknown key ..."
 
 #include <filesystem>
 #include <optional>
@@ -16,7 +17,12 @@ namespace hl {
 struct YamlCtx {
   std::filesystem::path file;
 
-  YAML::Node parse(const std::string& text) const;  // throws DatasetError on syntax errors
+  // Throws DatasetError on syntax errors and on a key given twice in one mapping (yaml-cpp
+  // would keep the first silently), naming the line of the second.
+  YAML::Node parse(const std::string& text) const;
+  // Refuses a key of `map` outside `known` (a typo would otherwise be ignored), naming it, its
+  // line and the closest known key. `field` is the mapping's path ("" for the top level).
+  void onlyKeys(const YAML::Node& map, const std::vector<std::string>& known, const std::string& field) const;
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& message) const;
   int lineOf(const YAML::Node& n) const;  // 1-based, 0 if unknown
 

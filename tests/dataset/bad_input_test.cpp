@@ -214,6 +214,30 @@ TEST_F(BadInput, AbsurdSizesInMetadata) {
   expectError({"dataset.yaml:", "width", "between"});
 }
 
+// A typo must not load the dataset without what it meant (a grid, a depth scale), and a key
+// given twice is not "the first one wins".
+TEST_F(BadInput, UnknownYamlKeysAreTyposNotSilence) {
+  const std::string original = yaml();
+  ASSERT_NE(original.find("\nlayout:"), std::string::npos);
+  editYaml("\nlayout:", "\nlayuot:");
+  expectError({"dataset.yaml:", "layuot", "unknown key 'layuot' (did you mean 'layout'?)"});
+  setYaml(original);
+  editYaml("scale_m:", "scale:");
+  expectError({"dataset.yaml:", "views[", "depth.scale", "unknown key 'scale' (did you mean 'scale_m'?)"});
+  setYaml(original);
+  editYaml("position_m:", "positon_m:");
+  expectError({"mount.positon_m", "did you mean 'position_m'?"});
+}
+
+TEST_F(BadInput, DuplicateYamlKeys) {
+  const std::string original = yaml();
+  setYaml(original + "format_version: 1\n");
+  expectError({"dataset.yaml:", "format_version", "appears twice"});
+  setYaml(original);
+  editYaml("scale_m:", "scale_m: 0.5, scale_m:");  // a flow mapping in the written file
+  expectError({"depth.scale_m", "appears twice"});
+}
+
 TEST_F(BadInput, NotAFolder) { EXPECT_THROW(loadDataset(dir_ / "dataset.yaml"), DatasetError); }
 
 }  // namespace

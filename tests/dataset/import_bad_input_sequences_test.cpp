@@ -61,6 +61,13 @@ TEST_F(BadRgbd, ColourSizeSideFileAndLinks) {
   expectError(dir, {"camera.yaml:1", "depth_scale_m", "positive"});
   test::writeText(dir / "camera.yaml", "intrinsics: {fx: 0, fy: 1, cx: 1, cy: 1}\n");
   expectError(dir, {"camera.yaml:1", "intrinsics.fx", "positive"});
+  // Typos and repeated keys in side files are errors too.
+  test::writeText(dir / "camera.yaml", "depth_scale: 0.001\n");
+  expectError(dir, {"camera.yaml:1", "unknown key 'depth_scale' (did you mean 'depth_scale_m'?)"});
+  test::writeText(dir / "camera.yaml", "intrinsics: {fx: 500, fy: 500, cx: 1, cy: 1, cz: 3}\n");
+  expectError(dir, {"camera.yaml:1", "intrinsics.cz", "unknown key"});
+  test::writeText(dir / "camera.yaml", "depth_scale_m: 0.001\ndepth_scale_m: 0.0002\n");
+  expectError(dir, {"camera.yaml:2", "depth_scale_m", "appears twice"});
   fs::remove(dir / "camera.yaml");
   fs::rename(dir / "depth" / "3.pgm", tmp.path() / "3.pgm");
   fs::create_symlink(tmp.path() / "3.pgm", dir / "depth" / "3.pgm");
