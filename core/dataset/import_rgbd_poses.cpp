@@ -1,5 +1,7 @@
 #include "dataset/import_rgbd_poses.h"
 
+#include <set>
+
 #include "dataset/image_io.h"
 #include "dataset/import_side_yaml.h"
 #include "dataset/import_text.h"
@@ -63,7 +65,16 @@ Dataset loadRgbdPosesDataset(const fs::path& dir, const LoadOptions& opt) {
   const fs::path pose_file = dir / "pose.txt";
   const auto rows = parsePoseRows(readTextFile(pose_file), pose_file, false);
   if (rows.empty()) throw DatasetError(pose_file, 0, "", "the pose file has no poses");
-  const RgbdCamera cam = readRgbdCamera(dir, opt, RgbdCamera{{518.0, 519.0, 325.5, 253.5}, 0.001, PoseWorld::YDown});
+  // No calibration is assumed: another recording's (a Kinect's 518/519/325.5/253.5 and
+  // millimetres) would give plausible-looking nonsense. camera.yaml or the options must say.
+  const RgbdCamera cam = readRgbdCamera(dir, opt, RgbdCamera{{0.0, 0.0, 0.0, 0.0}, 0.0, PoseWorld::YDown});
+  const std::string how = ": write camera.yaml (intrinsics: {fx, fy, cx, cy}, depth_scale_m) or pass ";
+  if (!(cam.k.fx > 0))
+    throw DatasetError(dir / "camera.yaml", 0, "intrinsics",
+                       "the camera's intrinsics are unknown" + how + "--intrinsics FX,FY,CX,CY");
+  if (!(cam.depth_scale_m > 0))
+    throw DatasetError(dir / "camera.yaml", 0, "depth_scale_m",
+                       "the depth scale is unknown" + how + "--depth-scale METRES_PER_UNIT (0.001 for millimetres)");
   Dataset ds;
   ds.root = dir;
   ds.table = pose_file;
@@ -79,6 +90,26 @@ Dataset loadRgbdPosesDataset(const fs::path& dir, const LoadOptions& opt) {
   }
   ds.views.push_back(rgbdView(cam, h.width, h.height));
   std::error_code ec;
+  // Every frame color/N.png needs its pose line N (and each line its frame): a frame without a
+  // pose must not be dropped silently, nor a pose shift onto the wrong frame.
+  std::set<long> frames;
+  for (const auto& e : fs::directory_iterator(dir / "color", ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".png" || name.size() > 14) continue;
+    const std::string stem = e.path().stem().string();
+    if (stem.empty() || stem.find_first_not_of("0123456789") != std::string::npos || stem[0] == '0') continue;
+    frames.insert(std::stol(stem));
+  }
+  for (long f : frames)
+    if (f > static_cast<long>(rows.size()))
+      throw DatasetError(dir / "color" / (std::to_string(f) + ".png"), 0, "",
+                         "frame " + std::to_string(f) + " has no pose: " + pose_file.string() + " has " +
+                             std::to_string(rows.size()) + " poses (the k-th pose is frame k)");
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (!frames.count(static_cast<long>(i) + 1))
+      throw DatasetError(pose_file, rows[i].line, "",
+                         "pose line " + std::to_string(i + 1) + " has no frame " +
+                             (dir / "color" / (std::to_string(i + 1) + ".png")).string());
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::string n = std::to_string(i + 1);
     Snapshot s;

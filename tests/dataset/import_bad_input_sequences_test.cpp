@@ -9,6 +9,7 @@
 #include "import_bad_input_util.h"
 #include "import_fixtures.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {
@@ -68,10 +69,37 @@ TEST_F(BadRgbd, ColourSizeSideFileAndLinks) {
   expectError(dir, {"camera.yaml:1", "intrinsics.cz", "unknown key"});
   test::writeText(dir / "camera.yaml", "depth_scale_m: 0.001\ndepth_scale_m: 0.0002\n");
   expectError(dir, {"camera.yaml:2", "depth_scale_m", "appears twice"});
-  fs::remove(dir / "camera.yaml");
+  test::writeText(dir / "camera.yaml", "intrinsics: {fx: 14, fy: 14, cx: 7.5, cy: 5.5}\ndepth_scale_m: 0.001\n");
   fs::rename(dir / "depth" / "3.pgm", tmp.path() / "3.pgm");
   fs::create_symlink(tmp.path() / "3.pgm", dir / "depth" / "3.pgm");
   expectError(dir, {"pose.txt:3", "rgbd_depth", "outside the dataset folder"});
+}
+
+// No calibration is borrowed from another recording: without camera.yaml the intrinsics and
+// the depth scale must come from the options.
+TEST_F(BadRgbd, CalibrationIsRequired) {
+  fs::remove(dir / "camera.yaml");
+  expectError(dir, {"camera.yaml", "intrinsics", "unknown", "--intrinsics"});
+  LoadOptions o;
+  o.intrinsics = LoadIntrinsics{14, 14, 7.5, 5.5};
+  try {
+    (void)loadDataset(dir, o);
+    ADD_FAILURE() << "loaded without a depth scale";
+  } catch (const DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("depth_scale_m: the depth scale is unknown"), std::string::npos) << e.what();
+  }
+  o.depth_scale_m = 0.001;
+  EXPECT_TRUE(validateDataset(loadDataset(dir, o)).ok());
+}
+
+// A frame without its pose line, or a pose without its frame, names both.
+TEST_F(BadRgbd, EveryFrameHasItsPose) {
+  const std::string poses = test::readText(pose());
+  test::writeText(pose(), poses.substr(0, poses.rfind('\n', poses.size() - 2) + 1));  // the last line dropped
+  expectError(dir, {"color/3.png", "frame 3 has no pose", "pose.txt has 2 poses"});
+  test::writeText(pose(), poses);
+  fs::remove(dir / "color" / "2.png");
+  expectError(dir, {"pose.txt:2", "pose line 2 has no frame", "color/2.png"});
 }
 
 // ---- TUM ----------------------------------------------------------------------------
