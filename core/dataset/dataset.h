@@ -17,6 +17,10 @@
 
 namespace hl {
 
+// Largest grid a dataset may declare (2048 x 2048): vector fields and plots are allocated per
+// declared cell, so a typo such as [100000, 100000] must be refused, not exhaust memory.
+inline constexpr long long kMaxGridCells = 1LL << 22;
+
 struct GridLayout {
   Eigen::Vector2d origin{0, 0};   // m, world position of cell (0, 0)
   Eigen::Vector2d spacing{1, 1};  // m, between cells along X (i) and Y (j)

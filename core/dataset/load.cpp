@@ -130,6 +130,11 @@ Dataset loadDataset(const fs::path& path, const LoadOptions& opt) {
   if (ds.root.empty()) ds.root = path;
   if (ds.snapshots.empty())
     throw DatasetError(ds.table.empty() ? path : ds.table, 0, "", "the dataset has no snapshots");
+  // Grids derived from file names (pan stacks, Bielefeld) meet the same limit as declared ones.
+  if (ds.grid && static_cast<long long>(ds.grid->nx) * ds.grid->ny > kMaxGridCells)
+    throw DatasetError(ds.table.empty() ? path : ds.table, 0, "grid",
+                       std::to_string(ds.grid->nx) + " x " + std::to_string(ds.grid->ny) +
+                           " cells is above the limit of " + std::to_string(kMaxGridCells) + " (2048 x 2048)");
   for (const auto& v : ds.views)
     if (const std::string p = v.check(); !p.empty()) throw DatasetError(ds.table, 0, v.name, p);
   for (const Snapshot& s : ds.snapshots)

@@ -198,6 +198,10 @@ Dataset parseYaml(const std::string& text, const std::filesystem::path& file) {
       g.nx = y.integer(sz[0], "layout.size[0]", 1, 100000);
       g.ny = y.integer(sz[1], "layout.size[1]", 1, 100000);
       if (!(s[0] > 0) || !(s[1] > 0)) y.fail(l["spacing_m"], "layout.spacing_m", "spacing must be positive");
+      if (static_cast<long long>(g.nx) * g.ny > kMaxGridCells)
+        y.fail(sz, "layout.size",
+               std::to_string(g.nx) + " x " + std::to_string(g.ny) + " cells is above the limit of " +
+                   std::to_string(kMaxGridCells) + " (2048 x 2048)");
       ds.grid = g;
     } else if (type != "route" && type != "poses") {
       y.fail(l["type"], "layout.type", "expected grid, route or poses, got '" + type + "'");

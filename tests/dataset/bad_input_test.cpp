@@ -210,8 +210,17 @@ TEST_F(BadInput, DuplicateViewNames) {
 }
 
 TEST_F(BadInput, AbsurdSizesInMetadata) {
+  const std::string original = yaml();
   editYaml("width: 8, height: 6", "width: 100000, height: 100000");
   expectError({"dataset.yaml:", "width", "between"});
+  // A declared grid drives the memory of every field: 100000 x 100000 cells for a handful of
+  // snapshots is refused at load (field died of std::bad_alloc naming nothing).
+  setYaml(original);
+  const std::string y = yaml();
+  const auto at = y.find("size: [");
+  ASSERT_NE(at, std::string::npos) << y;
+  setYaml(y.substr(0, at) + "size: [100000, 100000]" + y.substr(y.find(']', at) + 1));
+  expectError({"dataset.yaml:", "layout.size", "100000 x 100000 cells is above the limit"});
 }
 
 // A typo must not load the dataset without what it meant (a grid, a depth scale), and a key
