@@ -543,7 +543,7 @@ fig("formats.sgbm",
         ", valid fraction " + N))),
     labels=["width", "height", "baseline_m", "error_%", "valid_%"])
 gtest("import.omni", "fast", "import_test", "ImportOmni.UnwrappedMatchesSimulatorPanorama")
-fig("formats.omni-ncc", "with normalised cross-correlation {} (asserted above 0.9)", "import.omni",
+fig("formats.omni-ncc", "with normalised cross-correlation {} (asserted above 0.94)", "import.omni",
     from_result(lambda r: [min((float(x) for x in re.findall(r"unwrapped omni vs simulated panorama, pose \d+: NCC " + N,
                                                                  r.stdout)), default=None)]),
     why="README rounding of the lower of the two poses' NCC")
