@@ -141,7 +141,7 @@ int runBenchFeatures(const std::vector<std::string>& args, Io io) {
   app.add_option("--seed", sweep.seed, "placement seed")->capture_default_str();
   app.add_option("--repeats", repeats, "timing repetitions (median)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   app.add_flag("--quality-only", quality_only, "skip the speed part");
   app.add_flag("--speed-only", speed_only, "skip the quality part");
   if (auto rc = parseArgs(app, args, io)) return *rc;

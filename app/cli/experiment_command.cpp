@@ -69,7 +69,7 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
   app.add_option("--out,-o", out_dir, "output folder (created if needed)")->required();
   app.add_option("--threads", threads, "worker threads (0 = all cores); results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));  // the bound the option tables use: a short message
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   std::string shard_text;
   bool restart = false;

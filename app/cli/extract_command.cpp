@@ -85,7 +85,7 @@ int runExtract(const std::vector<std::string>& args, Io io) {
   app.add_option("DATASET", dataset, "dataset folder")->required();
   addFeatureOptions(app, features, false, "extract only this view, by name (default: every view)");
   app.add_option("--threads", threads, "worker threads (0 = all cores); the result does not depend on it")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 4096))
       ->capture_default_str();
   app.add_flag("--digest", digest, "also print a hash of all feature sets, in dataset order");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");

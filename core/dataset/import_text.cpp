@@ -21,7 +21,10 @@ std::string readTextFile(const fs::path& p) {
   if (!f) throw DatasetError(p, 0, "", "cannot open the file for reading");
   std::ostringstream s;
   s << f.rdbuf();
-  return s.str();
+  std::string text = s.str();
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  return text;
 }
 
 std::vector<TextRow> parseTextTable(const std::string& text, const fs::path& file, size_t min_fields, size_t max_fields,

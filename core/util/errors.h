@@ -14,11 +14,11 @@ namespace hl {
 class DatasetError : public std::runtime_error {
  public:
   DatasetError(std::filesystem::path file, int line, std::string field, std::string message)
-      : std::runtime_error(format(file, line, field, message)),
+      : std::runtime_error(format(file, line, capped(field, 200), capped(message, 1000))),
         file_(std::move(file)),
         line_(line),
-        field_(std::move(field)),
-        message_(std::move(message)) {}
+        field_(capped(std::move(field), 200)),
+        message_(capped(std::move(message), 1000)) {}
 
   const std::filesystem::path& file() const { return file_; }
   int line() const { return line_; }  // 0 when not line-based
@@ -26,6 +26,15 @@ class DatasetError : public std::runtime_error {
   const std::string& message() const { return message_; }
 
  private:
+  // A message quotes what it read; a 10 MB line must not come back whole on stderr.
+  static std::string capped(std::string s, size_t most) {
+    if (s.size() <= most) return s;
+    size_t cut = most;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // a UTF-8 boundary
+    const size_t dropped = s.size() - cut;
+    s.resize(cut);
+    return s + "... (" + std::to_string(dropped) + " more bytes not shown)";
+  }
   static std::string format(const std::filesystem::path& file, int line, const std::string& field,
                             const std::string& message) {
     std::string s = file.string();

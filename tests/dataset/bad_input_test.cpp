@@ -174,6 +174,31 @@ TEST_F(BadInput, UnknownColumnIsATypoNotSilence) {
   expectError({"snapshots.csv:1", "compas_deg", "unknown column"});
 }
 
+// A UTF-8 byte-order mark (as spreadsheets save CSV) is not an unknown first column.
+TEST_F(BadInput, ByteOrderMarkIsNotAColumnName) {
+  setCsv("\xEF\xBB\xBF" + csv());
+  const Dataset ds = loadDataset(dir_);
+  EXPECT_TRUE(validateDataset(ds).ok());
+  setYaml("\xEF\xBB\xBF" + yaml());
+  EXPECT_TRUE(validateDataset(loadDataset(dir_)).ok());
+}
+
+// A huge field is quoted in part: the error stays short (a 10 MB line came back whole).
+TEST_F(BadInput, HugeFieldsAreQuotedShort) {
+  const std::string t = csv();
+  const size_t row = t.find('\n') + 1, comma = t.find(',', t.find(',', row) + 1);  // after id and set
+  setCsv(t.substr(0, comma + 1) + std::string(1000000, 'x') + t.substr(t.find(',', comma + 1)));
+  try {
+    (void)loadDataset(dir_);
+    FAIL() << "a 1 MB non-number was accepted";
+  } catch (const DatasetError& e) {
+    const std::string m = e.what();
+    EXPECT_LT(m.size(), 1500u);
+    EXPECT_NE(m.find("snapshots.csv:2"), std::string::npos) << m.substr(0, 200);
+    EXPECT_NE(m.find("more bytes not shown"), std::string::npos) << m.substr(0, 200);
+  }
+}
+
 TEST_F(BadInput, PartialGroundTruthAndImu) {
   editCsv("s1,current,0.5,-0.25,", "s1,current,0.5,,");
   expectError({"snapshots.csv:3", "gt_y_m"});
