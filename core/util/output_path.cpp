@@ -45,10 +45,11 @@ OutputTarget resolveOutput(const std::string& option, const fs::path& path, Outp
   if (fs::is_symlink(link)) {
     const fs::path target = fs::read_symlink(path, ec);
     if (ec) throw std::runtime_error(named(option, path) + ": cannot read the symbolic link: " + ec.message());
-    t.path = target.is_absolute() ? target : path.parent_path() / target;
     if (!fs::exists(fs::status(path, ec)))
       throw std::invalid_argument(named(option, path) + " is a symbolic link to " + target.string() +
                                   ", which does not exist: refusing to write through it");
+    t.path = fs::canonical(path, ec);  // every link of a chain followed: only the file is replaced
+    if (ec) throw std::runtime_error(named(option, path) + ": cannot resolve the symbolic link: " + ec.message());
   }
   const fs::file_status s = fs::status(path, ec);  // follows links
   switch (s.type()) {

@@ -58,6 +58,12 @@ TEST(OutputPath, ASymbolicLinkIsWrittenThroughAndStays) {
   EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
   EXPECT_EQ(read(target), "new");
   EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator()), 2);  // no temporary left
+  // A chain of links: both links stay, the file at its end is replaced.
+  fs::create_symlink("link.csv", tmp.path() / "link2.csv");
+  writeFileAtomic(tmp.path() / "link2.csv", "newer");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(tmp.path() / "link2.csv")));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(read(target), "newer");
 }
 
 TEST(OutputPath, ADanglingLinkIsRefusedNamingIt) {
