@@ -20,7 +20,8 @@ class App;
 
 namespace hl::cli {
 
-// Exit codes (README): 0 ok, 1 runtime error, 2 usage or bad input, 130 interrupted.
+// Exit codes (README): 0 ok, 1 runtime error, 2 usage or bad input, 130 interrupted (main()
+// turns it into 128 + the signal that interrupted the run).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitRuntime = 1;
 inline constexpr int kExitBadInput = 2;
@@ -29,7 +30,7 @@ inline constexpr int kExitInterrupted = 130;
 struct Io {
   std::ostream& out;
   std::ostream& err;
-  const CancelFlag* cancel = nullptr;  // set by SIGINT in the executable
+  const CancelFlag* cancel = nullptr;  // set by a terminating signal in the executable
 };
 
 int run(const std::vector<std::string>& args, Io io);

@@ -38,7 +38,7 @@ class NativeWriter {
   // `meta` gives name, views, layout and sonar config; its snapshots are ignored.
   // Refuses an existing destination unless `overwrite`, and with it anything but a folder
   // (a file, a symbolic link). Removes partial folders of `dest` left by processes that no
-  // longer run (staleRemoved() lists them, for the caller to say so).
+  // longer run (the CLI does so first, to say which).
   NativeWriter(std::filesystem::path dest, Dataset meta, bool overwrite = false);
   ~NativeWriter();
   NativeWriter(const NativeWriter&) = delete;
@@ -50,11 +50,9 @@ class NativeWriter {
   // Writes the tables, then renames the folder into place. After this the dataset exists.
   void commit();
   const std::filesystem::path& partialDir() const { return tmp_; }
-  const std::vector<std::filesystem::path>& staleRemoved() const { return stale_; }
 
  private:
   std::filesystem::path dest_, tmp_;
-  std::vector<std::filesystem::path> stale_;
   Dataset meta_;
   bool overwrite_ = false, committed_ = false;
 };

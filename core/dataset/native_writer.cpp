@@ -40,7 +40,7 @@ NativeWriter::NativeWriter(fs::path dest, Dataset meta, bool overwrite)
     if (auto p = v.check(); !p.empty()) throw std::invalid_argument("view '" + v.name + "': " + p);
   const fs::path parent = dest_.has_parent_path() ? dest_.parent_path() : fs::path(".");
   fs::create_directories(parent);
-  stale_ = removeStaleSiblings(dest_);
+  removeStaleSiblings(dest_);
   tmp_ = parent / ("." + dest_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(tmp_);
   fs::create_directory(tmp_);

@@ -4,7 +4,6 @@
 // file output is refused while `match --out` streams into a pipe.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -27,14 +26,6 @@ std::map<std::string, std::string> contents(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = test::readText(e.path());
   return m;
-}
-
-long deadPid() {
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return child;
 }
 
 class OutputSafety : public ::testing::Test {
@@ -108,7 +99,7 @@ TEST_F(OutputSafety, ConvertNeverTouchesItsSource) {
 }
 
 TEST_F(OutputSafety, StalePartialFoldersOfKilledRunsAreRemovedAndSaid) {
-  const long dead = deadPid();
+  const long dead = test::deadPid();
   const fs::path out = tmp_.path() / "native";
   const fs::path partial = tmp_.path() / (".native.partial-" + std::to_string(dead));
   const fs::path old = tmp_.path() / (".native.old-" + std::to_string(dead));

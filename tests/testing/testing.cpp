@@ -1,5 +1,6 @@
 #include "testing.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 #include <atomic>
 #include <cstdlib>
@@ -55,6 +56,14 @@ std::string readText(const std::filesystem::path& p) {
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+long deadPid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
 }
 
 }  // namespace hl::test

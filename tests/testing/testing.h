@@ -35,6 +35,9 @@ class TempDir {
 void writeText(const std::filesystem::path& p, const std::string& text);
 std::string readText(const std::filesystem::path& p);
 
+// The id of a process that has exited (forked and reaped here): what a killed run leaves.
+long deadPid();
+
 }  // namespace hl::test
 
 // Skips (or fails in CI) when a shared dataset is missing.

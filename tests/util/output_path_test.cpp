@@ -5,7 +5,6 @@
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -28,15 +27,6 @@ std::string read(const fs::path& p) {
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
-}
-
-// The id of a process that has exited (forked and reaped here).
-long deadPid() {
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return child;
 }
 
 template <class F>
@@ -118,7 +108,7 @@ TEST(OutputPath, AReplacedFileKeepsItsMode) {
 
 TEST(OutputPath, TemporariesOfDeadProcessesAreRemovedByTheNextWrite) {
   test::TempDir tmp;
-  const long dead = deadPid();
+  const long dead = test::deadPid();
   const fs::path out = tmp.path() / "field.csv";
   const fs::path stale = tmp.path() / (".field.csv.tmp-" + std::to_string(dead));
   const fs::path partial = tmp.path() / (".field.csv.partial-" + std::to_string(dead));
