@@ -29,7 +29,8 @@ DatasetPanel::DatasetPanel(QWidget* parent)
       tabs_(new QTabWidget),
       list_(new SnapshotList),
       map_(new MapView),
-      choice_(new QLabel) {
+      choice_(new QLabel),
+      warnings_(new QLabel) {
   auto* use_home = new QPushButton(tr("Use as &home"));
   auto* use_current = new QPushButton(tr("Use as c&urrent"));
   use_home->setToolTip(tr("The selected snapshot becomes the home (Shift+Enter; Shift+click on the map)"));
@@ -48,10 +49,17 @@ DatasetPanel::DatasetPanel(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addLayout(top);
+  layout->addWidget(warnings_);
   layout->addWidget(tabs_, 1);
   layout->addLayout(buttons);
   layout->addWidget(choice_);
   choice_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  warnings_->setObjectName("datasetWarnings");
+  warnings_->setWordWrap(true);
+  warnings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  warnings_->setStyleSheet("QLabel { background: #fff3cd; color: #664d03; border: 1px solid #e0c060; padding: 3px; }");
+  warnings_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // long paths wrap, not widen
+  warnings_->setVisible(false);
 
   connect(use_home, &QPushButton::clicked, this, [this] { chooseHome(list_->currentSnapshot()); });
   connect(use_current, &QPushButton::clicked, this, [this] { chooseCurrent(list_->currentSnapshot()); });
@@ -82,6 +90,11 @@ void DatasetPanel::setDataset(std::shared_ptr<const Dataset> dataset) {
   if (dataset_)
     for (const auto& s : dataset_->snapshots) positions = positions || s.ground_truth.has_value();
   tabs_->setTabEnabled(1, positions);
+  QStringList warnings;
+  if (dataset_)
+    for (const auto& w : dataset_->warnings) warnings << QString::fromStdString(w).toHtmlEscaped();
+  warnings_->setText(tr("<b>Warning:</b> %1").arg(warnings.join("<br><b>Warning:</b> ")));
+  warnings_->setVisible(!warnings.isEmpty());
   updateLabels();
 }
 

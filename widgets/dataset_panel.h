@@ -2,7 +2,8 @@
 // The dataset panel: the snapshots as a list and as a map of their positions, a filter by
 // set (home, current, a route), and the choice of the home and the current snapshot. In the
 // list, Enter or "Use as current" picks the selected row, Shift+Enter or "Use as home" the
-// home; on the map a click picks the current snapshot, a Shift+click the home.
+// home; on the map a click picks the current snapshot, a Shift+click the home. The dataset's
+// warnings (Dataset::warnings: what loading found odd) stand above the list until another opens.
 //
 //   auto* panel = new hl::DatasetPanel;
 //   panel->setDataset(ds);
@@ -41,6 +42,7 @@ class DatasetPanel : public QWidget {
   void pickFromMap(int snapshot, Qt::KeyboardModifiers modifiers);
   SnapshotList* list() const { return list_; }
   MapView* map() const { return map_; }
+  QLabel* warnings() const { return warnings_; }  // hidden when the dataset has none
   QTabWidget* tabs() const { return tabs_; }
 
  signals:
@@ -61,6 +63,7 @@ class DatasetPanel : public QWidget {
   SnapshotList* list_;
   MapView* map_;
   QLabel* choice_;
+  QLabel* warnings_;
   int home_ = -1, current_ = -1;
 };
 

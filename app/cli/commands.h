@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset/dataset.h"
 #include "dataset/import_options.h"
 #include "jobs/progress.h"
 #include "option_flags.h"
@@ -58,6 +59,8 @@ struct LoadFlags {
   mutable LoadOptions target;
   OptionFlags flags;
   LoadOptions options() const;  // after parsing; throws std::invalid_argument naming a bad flag
+  // loadDataset with these options, cancelled by io.cancel; repeats Dataset::warnings on io.err.
+  Dataset load(const std::string& path, Io io) const;
 };
 void addLoadOptions(CLI::App& app, LoadFlags& flags);
 

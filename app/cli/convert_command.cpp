@@ -21,6 +21,12 @@ LoadOptions LoadFlags::options() const {
   return target;
 }
 
+Dataset LoadFlags::load(const std::string& path, Io io) const {
+  Dataset ds = loadDataset(path, options(), JobContext(io.cancel, {}));
+  for (const std::string& w : ds.warnings) io.err << "warning: " << w << '\n';
+  return ds;
+}
+
 int runConvert(const std::vector<std::string>& args, Io io) {
   CLI::App app{
       "Write a dataset of any supported format as a native dataset (dataset.yaml, snapshots.csv, PNGs).\n"
@@ -37,7 +43,7 @@ int runConvert(const std::vector<std::string>& args, Io io) {
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
-    const Dataset ds = loadDataset(src, flags.options());
+    const Dataset ds = flags.load(src, io);
     reportStaleRemoved("convert", dst, io);
     const JobContext ctx(io.cancel, [&](double f, std::string_view) {
       if (!quiet) io.err << "\rconvert: " << static_cast<int>(f * 100) << " %" << std::flush;

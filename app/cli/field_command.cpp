@@ -84,7 +84,7 @@ int runField(const std::vector<std::string>& args, Io io) {
     r.plot = plot;
     r.restart = restart;
 
-    const Dataset ds = loadDataset(dataset, load.options());
+    const Dataset ds = load.load(dataset, io);
     gridFieldSnapshots(ds);  // a dataset without a grid fails here, naming it
     r.homes = homeList(ds, home_text);
     auto cache = openCache(features);

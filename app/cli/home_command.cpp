@@ -70,7 +70,7 @@ int runHome(const std::vector<std::string>& args, Io io) {
     const auto names = parseMethodList(method, "--method");
     for (const auto& n : names)
       if (std::string e = checkMethodOptions(n, options); !e.empty()) throw std::invalid_argument(e);
-    Dataset ds = loadDataset(dataset, load.options());
+    Dataset ds = load.load(dataset, io);
     if (imu_from_truth) ds = withTruthTilt(std::move(ds));
     if (all_pairs) return printAllPairs(ds, names, options, features, json, io);
     if (home_id.empty() || current_id.empty())

@@ -58,6 +58,8 @@ void printSummary(const Dataset& ds, std::ostream& o) {
   const auto n = ds.snapshots.size();
   o << "sensors   ground truth " << gt << "/" << n << ", IMU " << imu << "/" << n << ", compass " << compass << "/" << n
     << ", sonar " << sonar << "/" << n << "\n";
+  if (!ds.warnings.empty()) o << "warnings  " << ds.warnings.size() << "\n";
+  for (const std::string& w : ds.warnings) o << "  " << w << "\n";
 }
 
 // One row per snapshot: what the dataset holds, in the units of the files.
@@ -100,7 +102,7 @@ int runInfo(const std::vector<std::string>& args, Io io) {
 
   Dataset ds;
   try {
-    ds = loadDataset(path, flags.options());
+    ds = loadDataset(path, flags.options(), JobContext(io.cancel, {}));
   } catch (...) {
     return reportException(app.get_name(), io);
   }

@@ -72,7 +72,7 @@ int runMatch(const std::vector<std::string>& args, Io io) {
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
     features.flags.apply();
-    const Dataset ds = loadDataset(dataset, load.options());
+    const Dataset ds = load.load(dataset, io);
     for (const auto& [option, path] : {std::pair{"--out", out}, std::pair{"--draw", draw}}) {
       if (path.empty()) continue;
       resolveOutput(option, path, OutputUse::FileOrStream);  // before the work: refuses a folder, a socket, ...

@@ -102,7 +102,7 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
   if (!rr.step) rr.step = recorded.step;
   if (!rr.radius) rr.radius = recorded.radius;
   if (!rr.max_steps) rr.max_steps = recorded.max_steps;
-  const Dataset ds = loadDataset(dataset, load.options());
+  const Dataset ds = load.load(dataset, io);
   refuseOutputInside("--out", out_dir, ds.root);
   for (const char* name : {"field.csv", "field.json"})
     for (const auto& f : files)

@@ -126,7 +126,7 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
       r.start = parsePose(start_text, "--start");
     } else {
       if (!view_size.empty()) throw CLI::ValidationError("--view-size", "applies to --world only");
-      ds = std::make_shared<const Dataset>(loadDataset(ds_path, load.options()));
+      ds = std::make_shared<const Dataset>(load.load(ds_path, io));
       refuseOutputInside("--out", out, ds->root);
       r.home_id = findSnapshot(*ds, home_text, "--home").id;
       r.start = datasetPose(*ds, start_text, "--start");

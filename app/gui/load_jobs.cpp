@@ -23,17 +23,6 @@ QString currentExceptionMessage() {
 
 }  // namespace
 
-DatasetJobResult loadDatasetJob(const QString& path, const LoadOptions& options) {
-  DatasetJobResult r;
-  r.path = path;
-  try {
-    r.dataset = std::make_shared<const Dataset>(loadDataset(path.toStdString(), options));
-  } catch (...) {
-    r.error = currentExceptionMessage();
-  }
-  return r;
-}
-
 ViewsJobResult loadViewsJob(std::shared_ptr<const Dataset> dataset, int snapshot) {
   ViewsJobResult r;
   r.dataset = std::move(dataset);

@@ -1,10 +1,10 @@
 #pragma once
-// The GUI's background work: opening a dataset and decoding one snapshot's images. Each job
-// is a plain function that never throws (failures come back as a message naming the file,
-// line and field) and touches no widget, so it can run on any thread.
+// The GUI's snapshot decoding in the background (datasets open through a JobRunner, which
+// cancels). The job is a plain function that never throws (failures come back as a message
+// naming the file) and touches no widget, so it can run on any thread.
 //
-//   hl::gui::runInBackground(this, &pool, [p] { return hl::gui::loadDatasetJob(p); },
-//                            [this](hl::gui::DatasetJobResult r) { ... });   // on the GUI thread
+//   hl::gui::runInBackground(this, &pool, [ds, i] { return hl::gui::loadViewsJob(ds, i); },
+//                            [this](hl::gui::ViewsJobResult r) { ... });   // on the GUI thread
 
 #include <memory>
 #include <type_traits>
@@ -18,16 +18,9 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "dataset/dataset.h"
-#include "dataset/import_options.h"
 #include "dataset/view.h"
 
 namespace hl::gui {
-
-struct DatasetJobResult {
-  QString path;
-  std::shared_ptr<const Dataset> dataset;  // null on failure
-  QString error;
-};
 
 struct ViewsJobResult {
   std::shared_ptr<const Dataset> dataset;    // the dataset the snapshot belongs to
@@ -36,7 +29,6 @@ struct ViewsJobResult {
   QString error;
 };
 
-DatasetJobResult loadDatasetJob(const QString& path, const LoadOptions& options = {});
 ViewsJobResult loadViewsJob(std::shared_ptr<const Dataset> dataset, int snapshot);
 
 // Runs `work` on `pool` and then `done(result)` on `context`'s thread. If `context` is

@@ -18,8 +18,10 @@
 #include <QTableView>
 #include <QToolButton>
 
+#include "dataset/load.h"
 #include "dataset_drop.h"
 #include "hominglab/version.h"
+#include "job_runner.h"
 #include "load_jobs.h"
 #include "panel_router.h"
 #include "widgets/correspondence_view.h"
@@ -87,7 +89,8 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
                               workbench_, this)),
       cancel_(new QToolButton),
       status_info_(new QLabel),
-      busy_(new QProgressBar) {
+      busy_(new QProgressBar),
+      loads_(new JobRunner(this)) {
   setAcceptDrops(true);
   setCentralWidget(matches_);
   view_->showMessage(welcomeText());
@@ -119,8 +122,11 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
 
 MainWindow::~MainWindow() {
   workbench_->jobs().cancelAll();
-  load_pool_.waitForDone();  // loads cannot be cancelled; they only read files
+  loads_->cancelAll();
+  load_pool_.waitForDone();  // snapshot decodes cannot be cancelled; they only read files
 }
+
+bool MainWindow::isLoading() const { return loads_->running(QStringLiteral("open")); }
 
 SnapshotList* MainWindow::snapshotList() const { return dataset_panel_->list(); }
 
@@ -161,26 +167,24 @@ void MainWindow::chooseDataset() {
 }
 
 void MainWindow::openDataset(const QString& path, const QString& select_id, const LoadOptions& options) {
-  const int request = ++dataset_request_;
-  ++loading_dataset_;
-  busy_->setVisible(true);
   statusBar()->showMessage(tr("Opening %1…").arg(path));
-  runInBackground(
-      this, &load_pool_, [path, options] { return loadDatasetJob(path, options); },
-      [this, request, select_id](const DatasetJobResult& r) {
-        busy_->setVisible(--loading_dataset_ > 0 || workbench_->jobs().busy());
-        if (request == dataset_request_) datasetLoaded(r, select_id);  // else a newer open superseded it
+  // A newer open supersedes this one (its result is dropped); Cancel stops it between snapshots.
+  loads_->start<std::shared_ptr<const Dataset>>(
+      QStringLiteral("open"), tr("Opening %1").arg(QFileInfo(path).fileName()),
+      [path, options](const JobContext& ctx) {
+        return std::make_shared<const Dataset>(loadDataset(path.toStdString(), options, ctx));
+      },
+      [this, path, select_id](std::shared_ptr<const Dataset> ds) { datasetLoaded(std::move(ds), path, select_id); },
+      [this](const QString& error) {
+        statusBar()->clearMessage();
+        reportError(tr("Cannot open dataset"), error);
       });
 }
 
-void MainWindow::datasetLoaded(const DatasetJobResult& r, const QString& select_id) {
+void MainWindow::datasetLoaded(std::shared_ptr<const Dataset> dataset, const QString& path, const QString& select_id) {
   statusBar()->clearMessage();
-  if (!r.dataset) {
-    reportError(tr("Cannot open dataset"), r.error);
-    return;
-  }
-  dataset_ = r.dataset;
-  dataset_path_ = QFileInfo(r.path).absoluteFilePath();
+  dataset_ = std::move(dataset);
+  dataset_path_ = QFileInfo(path).absoluteFilePath();
   recent_.add(dataset_path_);
   rebuildRecentMenu();
   dataset_panel_->setDataset(dataset_);
@@ -203,7 +207,7 @@ void MainWindow::datasetLoaded(const DatasetJobResult& r, const QString& select_
 }
 
 void MainWindow::closeDataset() {
-  ++dataset_request_;  // results of loads still running are dropped
+  loads_->cancel(QStringLiteral("open"));  // a load still running is dropped
   dataset_.reset();
   dataset_path_.clear();
   dataset_panel_->setDataset(nullptr);
@@ -296,6 +300,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   workbench_->jobs().cancelAll();
+  loads_->cancelAll();
   options_panel_->save(*settings_);
   if (options_.restore_layout) {
     settings_->setValue(kGeometryKey, saveGeometry());

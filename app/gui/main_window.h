@@ -47,7 +47,7 @@ class View3D;
 
 namespace hl::gui {
 
-struct DatasetJobResult;
+class JobRunner;
 struct ViewsJobResult;
 struct PairJob;
 struct PlaybackJob;
@@ -80,7 +80,7 @@ class MainWindow : public QMainWindow {
 
   const Dataset* dataset() const { return dataset_.get(); }
   const QString& datasetPath() const { return dataset_path_; }
-  bool isLoading() const { return loading_dataset_ > 0; }
+  bool isLoading() const;  // a dataset load is running (the status bar's Cancel stops it)
 
   SnapshotList* snapshotList() const;
   DatasetPanel* datasetPanel() const { return dataset_panel_; }
@@ -136,7 +136,7 @@ class MainWindow : public QMainWindow {
   PlaybackOptions validOptions();
   void chooseDataset();
   void rebuildRecentMenu();
-  void datasetLoaded(const DatasetJobResult& result, const QString& select_id);
+  void datasetLoaded(std::shared_ptr<const Dataset> dataset, const QString& path, const QString& select_id);
   void snapshotChanged(int index);
   void requestViews(int index);
   void viewsLoaded(const ViewsJobResult& result);
@@ -166,11 +166,10 @@ class MainWindow : public QMainWindow {
   QLabel* status_info_;
   QProgressBar* busy_;
 
-  QThreadPool load_pool_;  // dataset loads and snapshot decoding
+  JobRunner* loads_;       // dataset loads, slot "open": a newer open supersedes an older one
+  QThreadPool load_pool_;  // snapshot decoding
   std::shared_ptr<const Dataset> dataset_;
   QString dataset_path_;
-  int dataset_request_ = 0;  // newest openDataset() call; older results are dropped
-  int loading_dataset_ = 0;  // dataset loads in flight
   // One snapshot decode at a time: while one runs, only the newest wish is remembered.
   bool views_in_flight_ = false;
   int views_wanted_ = -1;

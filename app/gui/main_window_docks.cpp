@@ -68,15 +68,19 @@ void MainWindow::connectJobs() {
   connect(router_, &PanelRouter::resultsShown, this, &MainWindow::resultsShown);
   connect(router_, &PanelRouter::raiseDocks, this, &MainWindow::raiseDocks);
 
-  JobRunner* jobs = &workbench_->jobs();
-  connect(jobs, &JobRunner::progress, this, &MainWindow::jobProgress);
-  connect(jobs, &JobRunner::busyChanged, this, [this](bool busy) {
-    busy_->setRange(0, 0);
-    cancel_->setVisible(busy);
-    if (!busy) busy_->setVisible(loading_dataset_ > 0);
-  });
+  // One progress bar and one Cancel for the workbench's jobs and the dataset loads.
+  for (JobRunner* jobs : {&workbench_->jobs(), loads_}) {
+    connect(jobs, &JobRunner::progress, this, &MainWindow::jobProgress);
+    connect(jobs, &JobRunner::busyChanged, this, [this] {
+      const bool busy = workbench_->jobs().busy() || loads_->busy();
+      busy_->setRange(0, 0);
+      busy_->setVisible(busy);
+      cancel_->setVisible(busy);
+    });
+  }
   connect(cancel_, &QToolButton::clicked, this, [this] {
     workbench_->jobs().cancelAll();
+    loads_->cancelAll();
     statusBar()->showMessage(tr("Cancelled"), 5000);
   });
 }

@@ -6,6 +6,17 @@
 
 namespace hl {
 
+std::string gridSizeProblem(const std::vector<long long>& sizes) {
+  long long cells = 1;
+  std::string text;
+  for (long long n : sizes) {
+    cells = n > 0 && cells <= kMaxGridCells ? cells * n : kMaxGridCells + 1;  // stops before overflow
+    text += (text.empty() ? "" : " x ") + std::to_string(n);
+  }
+  if (cells <= kMaxGridCells) return "";
+  return text + " cells is above the limit of " + std::to_string(kMaxGridCells) + " (2048 x 2048)";
+}
+
 SonarConfig SonarConfig::pioneer3at() {
   // Front ring then rear ring, as the Pioneer 3-AT numbers them (docs/algorithms.md section 2).
   const double deg[kSonarCount] = {90, 50, 30, 10, -10, -30, -50, -90, -90, -130, -150, -170, 170, 150, 130, 90};

@@ -17,9 +17,13 @@
 
 namespace hl {
 
-// Largest grid a dataset may declare (2048 x 2048): vector fields and plots are allocated per
-// declared cell, so a typo such as [100000, 100000] must be refused, not exhaust memory.
+// Largest grid a dataset may declare (2048 x 2048). Evaluation allocates per snapshot, not per
+// declared cell; the limit catches typos such as [100000, 100000] before a walk or a plot spans them.
 inline constexpr long long kMaxGridCells = 1LL << 22;
+
+// "" when a grid of these sizes (2 or 3 axes) is within kMaxGridCells, else why not ("3000 x 3000
+// cells is above the limit of 4194304 (2048 x 2048)"), for the error naming the field.
+std::string gridSizeProblem(const std::vector<long long>& sizes);
 
 struct GridLayout {
   Eigen::Vector2d origin{0, 0};   // m, world position of cell (0, 0)
@@ -51,6 +55,9 @@ struct Dataset {
   SonarConfig sonar = SonarConfig::pioneer3at();
   std::optional<GridLayout> grid;
   std::vector<Snapshot> snapshots;
+  // What loadDataset found odd but a real recording may do (checkConsistency); info prints
+  // them, the other commands repeat them on stderr, the GUI shows them.
+  std::vector<std::string> warnings;
 
   const Snapshot* find(const std::string& id) const;
   int viewIndex(const std::string& name) const;  // -1 if absent

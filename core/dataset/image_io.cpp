@@ -9,6 +9,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "dataset/jpeg_decode.h"
+#include "dataset/png_decode.h"
 #include "util/errors.h"
 
 namespace hl {
@@ -237,7 +239,12 @@ cv::Mat decode(const fs::path& path, ImageHeader& h) {
   cv::Mat buf(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
   cv::Mat img;
   try {
-    img = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+    if (h.format == "png")
+      img = decodePng(bytes, path);
+    else if (h.format == "jpeg")
+      img = decodeJpeg(bytes, path);
+    else
+      img = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw DatasetError(path, 0, "data", std::string("image cannot be decoded: ") + e.what());
   }

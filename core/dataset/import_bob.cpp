@@ -65,8 +65,8 @@ BobMetadata parseMetadata(const YamlCtx& y, const std::string& text) {
         y.fail(g["separationMM"], "grid.separationMM",
                "axis " + std::to_string(k) + " has " + std::to_string(md.size[k]) + " cells but no separation");
     }
-    if (static_cast<long long>(md.size[0]) * md.size[1] * md.size[2] > kMaxGridCells)
-      y.fail(sz, "grid.size", "grid has more than " + std::to_string(kMaxGridCells) + " cells (2048 x 2048)");
+    if (const std::string p = gridSizeProblem({md.size[0], md.size[1], md.size[2]}); !p.empty())
+      y.fail(sz, "grid.size", p);
   }
   const YAML::Node cam = y.required(m, "camera", "metadata.camera");
   const YAML::Node res = y.required(cam, "resolution", "camera.resolution");

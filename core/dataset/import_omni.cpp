@@ -175,9 +175,7 @@ Dataset loadOmniDataset(const fs::path& dir, const LoadOptions& opt) {
   return catchYaml(YamlCtx{dir / kOmniSide}, [&] { return loadOmni(dir, opt); });
 }
 
-void checkOmniFiles(const Dataset& ds) {
-  for (const Snapshot& s : ds.snapshots) checkPlainView(ds, s, 0);
-}
+void checkOmniFiles(const Dataset& ds, const Snapshot& s) { checkPlainView(ds, s, 0); }
 
 std::vector<View> decodeOmni(const Dataset& ds, const Snapshot& s) {
   View raw = loadPlainView(ds, s, 0);

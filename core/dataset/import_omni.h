@@ -35,7 +35,7 @@ cv::Mat unwrapOmni(const cv::Mat& raw, const OmniRawModel& omni, const PanoramaM
 
 bool isOmniDataset(const std::filesystem::path& dir);
 Dataset loadOmniDataset(const std::filesystem::path& dir, const LoadOptions& options);
-void checkOmniFiles(const Dataset& ds);
+void checkOmniFiles(const Dataset& ds, const Snapshot& s);
 std::vector<View> decodeOmni(const Dataset& ds, const Snapshot& s);
 
 }  // namespace hl

@@ -173,30 +173,28 @@ Dataset loadPanStackDatabase(const fs::path& dir, const LoadOptions& opt) {
   return catchYaml(YamlCtx{dir / kPanStackSide}, [&] { return loadPanStack(dir, opt); });
 }
 
-void checkPanStackFiles(const Dataset& ds) {
+void checkPanStackFiles(const Dataset& ds, const Snapshot& s) {
   const ViewSpec& v = ds.views.front();
-  for (const Snapshot& s : ds.snapshots) {
-    const auto images = splitFileList(s.views[0].image), depths = splitFileList(s.views[0].depth);
-    for (size_t a = 0; a < images.size(); ++a) {
-      const PinholeIntrinsics& k = v.strip.sub_images[a];
-      for (int d = 0; d < 2; ++d) {
-        const std::string& name = d ? depths[a] : images[a];
-        const std::string field = d ? "depth" : "image";
-        const fs::path p = resolveInside(ds.root, name, ds.table, 0, field);
-        ImageHeader h;
-        try {
-          h = probeImage(p);
-        } catch (const DatasetError& e) {
-          throw DatasetError(p, 0, e.field(), "snapshot " + s.id + ": " + e.message());
-        }
-        if (h.width != k.width || h.height != k.height)
-          throw DatasetError(p, 0, "size",
-                             std::to_string(h.width) + " x " + std::to_string(h.height) + ", intrinsics in " +
-                                 ds.table.filename().string() + " say " + std::to_string(k.width) + " x " +
-                                 std::to_string(k.height));
-        if (d && (h.bit_depth != 16 || h.channels != 1))
-          throw DatasetError(p, 0, "type", "depth must be a 16-bit single-channel image");
+  const auto images = splitFileList(s.views[0].image), depths = splitFileList(s.views[0].depth);
+  for (size_t a = 0; a < images.size(); ++a) {
+    const PinholeIntrinsics& k = v.strip.sub_images[a];
+    for (int d = 0; d < 2; ++d) {
+      const std::string& name = d ? depths[a] : images[a];
+      const std::string field = d ? "depth" : "image";
+      const fs::path p = resolveInside(ds.root, name, ds.table, 0, field);
+      ImageHeader h;
+      try {
+        h = probeImage(p);
+      } catch (const DatasetError& e) {
+        throw DatasetError(p, 0, e.field(), "snapshot " + s.id + ": " + e.message());
       }
+      if (h.width != k.width || h.height != k.height)
+        throw DatasetError(p, 0, "size",
+                           std::to_string(h.width) + " x " + std::to_string(h.height) + ", intrinsics in " +
+                               ds.table.filename().string() + " say " + std::to_string(k.width) + " x " +
+                               std::to_string(k.height));
+      if (d && (h.bit_depth != 16 || h.channels != 1))
+        throw DatasetError(p, 0, "type", "depth must be a 16-bit single-channel image");
     }
   }
 }

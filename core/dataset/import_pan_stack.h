@@ -28,7 +28,7 @@ namespace hl {
 
 bool isPanStackDatabase(const std::filesystem::path& dir);
 Dataset loadPanStackDatabase(const std::filesystem::path& dir, const LoadOptions& options);
-void checkPanStackFiles(const Dataset& ds);
+void checkPanStackFiles(const Dataset& ds, const Snapshot& s);
 std::vector<View> decodePanStack(const Dataset& ds, const Snapshot& s);
 
 }  // namespace hl

@@ -25,8 +25,8 @@ struct Importer {
   Dataset (*load)(const std::filesystem::path& dir, const LoadOptions& options);
   // Decodes one snapshot's views; null when every view is a plain file.
   std::vector<View> (*decode)(const Dataset& ds, const Snapshot& s) = nullptr;
-  // Checks the files of every snapshot (existence, headers); null for plain files.
-  void (*checkFiles)(const Dataset& ds) = nullptr;
+  // Checks the files of one snapshot (existence, headers); null for plain files.
+  void (*checkFiles)(const Dataset& ds, const Snapshot& s) = nullptr;
 };
 
 // In detection order: the first importer whose detect() accepts a folder reads it.

@@ -1,10 +1,10 @@
 #pragma once
 // RGB-D frames with a pose file: color/N.png, depth/N.pgm (or depth/N.png), 16-bit, and
 // pose.txt with one "tx ty tz qx qy qz qw" line per frame N = 1, 2, ... (camera-to-world,
-// quaternion w last). Optional side file camera.yaml (options win over it):
+// quaternion w last). The calibration is required, from camera.yaml or the options (which win):
 //
-//   intrinsics: {fx: 518.0, fy: 519.0, cx: 325.5, cy: 253.5}   # default: these (the sample's Kinect)
-//   depth_scale_m: 0.001                                       # default 0.001 (millimetres)
+//   intrinsics: {fx: 518.0, fy: 519.0, cx: 325.5, cy: 253.5}   # fy < 0: rows run upwards (ICL-NUIM)
+//   depth_scale_m: 0.001                                       # metres per depth unit
 //   world: y-down        # pose.txt's world frame: y-down (camera-style, default) or z-up
 //
 // Poses map to robot poses as import_camera_pose.h says; the frames form one route set named

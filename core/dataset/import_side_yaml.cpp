@@ -27,7 +27,8 @@ PinholeIntrinsics sideIntrinsics(const YamlCtx& y, const YAML::Node& n, const st
   y.onlyKeys(n, {"fx", "fy", "cx", "cy", "width", "height"}, f);
   PinholeIntrinsics k;
   k.fx = positive(y, y.required(n, "fx", f + ".fx"), f + ".fx");
-  k.fy = positive(y, y.required(n, "fy", f + ".fy"), f + ".fy");
+  k.fy = y.number(y.required(n, "fy", f + ".fy"), f + ".fy");  // negative: image rows run upwards
+  if (k.fy == 0) y.fail(n["fy"], f + ".fy", "must not be 0 (negative when image rows run upwards)");
   k.cx = y.number(y.required(n, "cx", f + ".cx"), f + ".cx");
   k.cy = y.number(y.required(n, "cy", f + ".cy"), f + ".cy");
   if (need_size || n["width"] || n["height"]) {

@@ -155,22 +155,21 @@ Dataset loadStereoPairDataset(const fs::path& dir, const LoadOptions& opt) {
   return catchYaml(YamlCtx{dir / "stereo.yaml"}, [&] { return loadStereo(dir, opt); });
 }
 
-void checkStereoPairFiles(const Dataset& ds) {
+void checkStereoPairFiles(const Dataset& ds, const Snapshot& s) {
   const cv::Size want = ds.views.front().imageSize();
-  for (const Snapshot& s : ds.snapshots)
-    for (const std::string& name : {s.views[0].image, s.views[0].depth}) {
-      const fs::path p = resolveInside(ds.root, name, ds.table, 0, "image");
-      ImageHeader h;
-      try {
-        h = probeImage(p);
-      } catch (const DatasetError& e) {
-        throw DatasetError(p, 0, e.field(), e.message());
-      }
-      if (h.width != want.width || h.height != want.height)
-        throw DatasetError(p, 0, "size",
-                           std::to_string(h.width) + " x " + std::to_string(h.height) + ", the pair's left image is " +
-                               std::to_string(want.width) + " x " + std::to_string(want.height));
+  for (const std::string& name : {s.views[0].image, s.views[0].depth}) {
+    const fs::path p = resolveInside(ds.root, name, ds.table, 0, "image");
+    ImageHeader h;
+    try {
+      h = probeImage(p);
+    } catch (const DatasetError& e) {
+      throw DatasetError(p, 0, e.field(), e.message());
     }
+    if (h.width != want.width || h.height != want.height)
+      throw DatasetError(p, 0, "size",
+                         std::to_string(h.width) + " x " + std::to_string(h.height) + ", the pair's left image is " +
+                             std::to_string(want.width) + " x " + std::to_string(want.height));
+  }
 }
 
 std::vector<View> decodeStereoPair(const Dataset& ds, const Snapshot& s) {

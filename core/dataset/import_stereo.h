@@ -36,7 +36,7 @@ cv::Mat stereoDepth(const cv::Mat& left, const cv::Mat& right, double fx, double
 
 bool isStereoPairDataset(const std::filesystem::path& dir);
 Dataset loadStereoPairDataset(const std::filesystem::path& dir, const LoadOptions& options);
-void checkStereoPairFiles(const Dataset& ds);
+void checkStereoPairFiles(const Dataset& ds, const Snapshot& s);
 std::vector<View> decodeStereoPair(const Dataset& ds, const Snapshot& s);
 
 }  // namespace hl

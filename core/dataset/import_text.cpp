@@ -24,6 +24,16 @@ std::string readTextFile(const fs::path& p) {
   std::string text = s.str();
   // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  int line = 1;
+  for (size_t b = 0; b < text.size(); ++line) {
+    size_t e = text.find('\n', b);
+    if (e == std::string::npos) e = text.size();
+    if (e - b > kMaxTextLineBytes)
+      throw DatasetError(p, line, "",
+                         "line is " + std::to_string(e - b) + " bytes long; lines longer than " +
+                             std::to_string(kMaxTextLineBytes) + " bytes are refused");
+    b = e + 1;
+  }
   return text;
 }
 

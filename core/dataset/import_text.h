@@ -15,7 +15,12 @@ namespace hl {
 // Largest text file an importer reads; larger files are refused before reading.
 inline constexpr unsigned long long kMaxTextFileBytes = 256ull * 1024 * 1024;
 
-// Reads a regular file inside the dataset (the caller resolved the path). Throws DatasetError.
+// Longest line an importer parses (far above any real table or YAML line): parsers and error
+// messages then do bounded work per line, whatever the file holds.
+inline constexpr size_t kMaxTextLineBytes = 64 * 1024;
+
+// Reads a regular file inside the dataset (the caller resolved the path). Throws DatasetError,
+// also naming the line when one is longer than kMaxTextLineBytes.
 std::string readTextFile(const std::filesystem::path& path);
 
 struct TextRow {

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "dataset/consistency.h"
 #include "dataset/image_io.h"
 #include "dataset/import_registry.h"
 #include "dataset/safe_path.h"
@@ -98,7 +99,7 @@ Dataset loadDataset(const fs::path& path, const std::string& format) {
   return loadDataset(path, o);
 }
 
-Dataset loadDataset(const fs::path& path, const LoadOptions& opt) {
+Dataset loadDataset(const fs::path& path, const LoadOptions& opt, const JobContext& ctx) {
   if (const std::string p = opt.check(); !p.empty()) throw DatasetError(path, 0, "options", p);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw DatasetError(path, 0, "", "does not exist");
@@ -131,21 +132,25 @@ Dataset loadDataset(const fs::path& path, const LoadOptions& opt) {
   if (ds.snapshots.empty())
     throw DatasetError(ds.table.empty() ? path : ds.table, 0, "", "the dataset has no snapshots");
   // Grids derived from file names (pan stacks, Bielefeld) meet the same limit as declared ones.
-  if (ds.grid && static_cast<long long>(ds.grid->nx) * ds.grid->ny > kMaxGridCells)
-    throw DatasetError(ds.table.empty() ? path : ds.table, 0, "grid",
-                       std::to_string(ds.grid->nx) + " x " + std::to_string(ds.grid->ny) +
-                           " cells is above the limit of " + std::to_string(kMaxGridCells) + " (2048 x 2048)");
+  if (ds.grid)
+    if (const std::string p = gridSizeProblem({ds.grid->nx, ds.grid->ny}); !p.empty())
+      throw DatasetError(ds.table.empty() ? path : ds.table, 0, "grid", p);
   for (const auto& v : ds.views)
     if (const std::string p = v.check(); !p.empty()) throw DatasetError(ds.table, 0, v.name, p);
   for (const Snapshot& s : ds.snapshots)
     if (s.views.size() != ds.views.size())
       throw DatasetError(ds.table, s.line, "", "snapshot '" + s.id + "' does not list a file for every view");
-  if (imp->checkFiles) {
-    imp->checkFiles(ds);
-  } else {
-    for (const Snapshot& s : ds.snapshots)
+  const size_t n = ds.snapshots.size();
+  for (size_t k = 0; k < n; ++k) {
+    ctx.throwIfCancelled();
+    const Snapshot& s = ds.snapshots[k];
+    if (imp->checkFiles)
+      imp->checkFiles(ds, s);
+    else
       for (size_t i = 0; i < ds.views.size(); ++i) checkPlainView(ds, s, i);
+    ctx.report(double(k + 1) / double(n), "checking files");
   }
+  checkConsistency(ds);
   return ds;
 }
 
@@ -186,9 +191,10 @@ std::string LoadOptions::check() const {
     return "--spacing must be a positive number of metres";
   if (intrinsics) {
     const auto& k = *intrinsics;
-    if (!(k.fx > 0) || !(k.fy > 0) || !std::isfinite(k.fx) || !std::isfinite(k.fy) || !std::isfinite(k.cx) ||
+    if (!(k.fx > 0) || !std::isfinite(k.fx) || !std::isfinite(k.fy) || k.fy == 0 || !std::isfinite(k.cx) ||
         !std::isfinite(k.cy))
-      return "--intrinsics needs positive fx, fy and finite cx, cy";
+      return "--intrinsics needs a positive fx, a non-zero fy (negative when image rows run upwards, as in "
+             "ICL-NUIM) and finite cx, cy";
   }
   if (depth_scale_m && !(*depth_scale_m > 0 && std::isfinite(*depth_scale_m)))
     return "--depth-scale must be a positive number of metres per unit";

@@ -6,6 +6,7 @@
 //   hl::Dataset grid = hl::loadDataset("vardy/original", o);     // forced format, with options
 //   std::vector<hl::View> views = hl::loadViews(ds, ds.snapshots.front());
 //   hl::ValidationReport r = hl::validateDataset(ds);            // decodes every image
+//   for (const std::string& w : ds.warnings) std::cerr << "warning: " << w << '\n';
 
 #include <filesystem>
 #include <string>
@@ -19,10 +20,12 @@
 namespace hl {
 
 // Reads metadata and the snapshot table; checks that every referenced file exists inside
-// the dataset folder and that image headers agree with the view specs. Throws DatasetError.
-// Never writes to the folder. `format` "" or "auto" detects; any name of datasetFormats() forces it.
+// the dataset folder and that image headers agree with the view specs, then the data's
+// consistency (checkConsistency: errors throw, the rest land in Dataset::warnings). Throws
+// DatasetError. Never writes to the folder. `format` "" or "auto" detects; any name of
+// datasetFormats() forces it. `ctx` reports progress over the snapshots and cancels (Cancelled).
 Dataset loadDataset(const std::filesystem::path& path, const std::string& format = "auto");
-Dataset loadDataset(const std::filesystem::path& path, const LoadOptions& options);
+Dataset loadDataset(const std::filesystem::path& path, const LoadOptions& options, const JobContext& ctx = {});
 
 // The format names loadDataset accepts (besides "auto"), in detection order.
 std::vector<std::string> datasetFormats();

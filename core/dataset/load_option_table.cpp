@@ -22,8 +22,8 @@ std::string intrinsicsText(const LoadOptions& o) {
 void setIntrinsics(LoadOptions& o, const std::string& text) {
   if (text.empty()) return o.intrinsics.reset();
   const auto v = parseNumberList(text, 4, 4, "FX,FY,CX,CY in px");
-  if (!(v[0] > 0) || !(v[1] > 0))
-    throw std::invalid_argument("expected FX,FY,CX,CY in px with positive FX and FY, got '" + text + "'");
+  if (!(v[0] > 0) || v[1] == 0)
+    throw std::invalid_argument("expected FX,FY,CX,CY in px with a positive FX and a non-zero FY, got '" + text + "'");
   o.intrinsics = LoadIntrinsics{v[0], v[1], v[2], v[3]};
 }
 
@@ -40,7 +40,8 @@ const OptionTable<LoadOptions>& loadOptionTable() {
     b.optionalPositive("spacing_m", HL_OPTION(o.spacing_m),
                        {.help = "bielefeld: grid cell spacing (empty: grid.yaml)", .flag = "--spacing", .unit = "m"});
     b.textAs("intrinsics", intrinsicsText, setIntrinsics,
-             {.help = "rgbd-poses, tum-rgbd, stereo-pair, euroc: FX,FY,CX,CY (empty: camera.yaml or stereo.yaml)",
+             {.help = "rgbd-poses, tum-rgbd, stereo-pair, euroc: FX,FY,CX,CY; FY < 0 when image rows run upwards "
+                      "(ICL-NUIM) (empty: camera.yaml or stereo.yaml)",
               .flag = "--intrinsics",
               .unit = "px"});
     b.optionalPositive("depth_scale_m", HL_OPTION(o.depth_scale_m),

@@ -48,7 +48,8 @@ PinholeIntrinsics parseIntrinsics(const YamlCtx& y, const YAML::Node& n, const s
   k.fy = y.number(y.required(n, "fy", f + ".fy"), f + ".fy");
   k.cx = y.number(y.required(n, "cx", f + ".cx"), f + ".cx");
   k.cy = y.number(y.required(n, "cy", f + ".cy"), f + ".cy");
-  if (!(k.fx > 0) || !(k.fy > 0)) y.fail(n, f, "fx and fy must be positive");
+  if (!(k.fx > 0)) y.fail(n["fx"], f + ".fx", "must be positive");
+  if (k.fy == 0) y.fail(n["fy"], f + ".fy", "must not be 0 (negative when image rows run upwards)");
   return k;
 }
 
@@ -198,10 +199,7 @@ Dataset parseYaml(const std::string& text, const std::filesystem::path& file) {
       g.nx = y.integer(sz[0], "layout.size[0]", 1, 100000);
       g.ny = y.integer(sz[1], "layout.size[1]", 1, 100000);
       if (!(s[0] > 0) || !(s[1] > 0)) y.fail(l["spacing_m"], "layout.spacing_m", "spacing must be positive");
-      if (static_cast<long long>(g.nx) * g.ny > kMaxGridCells)
-        y.fail(sz, "layout.size",
-               std::to_string(g.nx) + " x " + std::to_string(g.ny) + " cells is above the limit of " +
-                   std::to_string(kMaxGridCells) + " (2048 x 2048)");
+      if (const std::string p = gridSizeProblem({g.nx, g.ny}); !p.empty()) y.fail(sz, "layout.size", p);
       ds.grid = g;
     } else if (type != "route" && type != "poses") {
       y.fail(l["type"], "layout.type", "expected grid, route or poses, got '" + type + "'");

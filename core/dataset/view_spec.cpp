@@ -166,8 +166,10 @@ std::string ViewSpec::check() const {
   if (name.empty()) err << "view name is empty; ";
   if (s.width <= 0 || s.height <= 0) err << "image size must be positive; ";
   auto checkPinhole = [&](const PinholeIntrinsics& k, const std::string& what) {
-    if (!(k.fx > 0) || !(k.fy > 0) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
-      err << what << ": fx, fy must be positive and cx, cy finite; ";
+    // A negative fy: image rows run upwards (ICL-NUIM); pixelRay and projection stay consistent.
+    if (!(k.fx > 0) || !std::isfinite(k.fx) || !std::isfinite(k.fy) || k.fy == 0 || !std::isfinite(k.cx) ||
+        !std::isfinite(k.cy))
+      err << what << ": fx must be positive, fy non-zero and cx, cy finite; ";
     if (k.width <= 0 || k.height <= 0) err << what << ": width and height must be positive; ";
   };
   switch (kind) {

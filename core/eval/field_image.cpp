@@ -40,15 +40,15 @@ cv::Mat fieldQuiverImage(const std::vector<FieldRow>& rows, const Dataset& ds, c
   cv::rectangle(img, pt({lo.x(), hi.y()}), pt({hi.x(), lo.y()}), cv::Scalar(0, 0, 0), 1);
   const GridLayout& g = *ds.grid;
   const auto metres = [](double v) { return formatFixed(v, 2); };
-  const Eigen::Vector2d x0 = L.px({g.origin.x(), L.area.min().y()}),
-                        x1 = L.px({g.position({g.nx - 1, 0}).x(), L.area.min().y()});
-  label(img, metres(g.origin.x()), pt(x0 + Eigen::Vector2d(-14, 16)), 0.35);
-  label(img, metres(g.position({g.nx - 1, 0}).x()) + " m", pt(x1 + Eigen::Vector2d(-14, 16)), 0.35);
-  const Eigen::Vector2d y0 = L.px({L.area.min().x(), g.origin.y()}),
-                        y1 = L.px({L.area.min().x(), g.position({0, g.ny - 1}).y()});
-  label(img, metres(g.origin.y()), pt(y0 + Eigen::Vector2d(-44, 4)), 0.35);
-  label(img, metres(g.position({0, g.ny - 1}).y()), pt(y1 + Eigen::Vector2d(-44, 4)), 0.35);
+  const Eigen::Vector2d first = g.position(L.first), last = g.position(L.last);
+  const Eigen::Vector2d x0 = L.px({first.x(), L.area.min().y()}), x1 = L.px({last.x(), L.area.min().y()});
+  label(img, metres(first.x()), pt(x0 + Eigen::Vector2d(-14, 16)), 0.35);
+  label(img, metres(last.x()) + " m", pt(x1 + Eigen::Vector2d(-14, 16)), 0.35);
+  const Eigen::Vector2d y0 = L.px({L.area.min().x(), first.y()}), y1 = L.px({L.area.min().x(), last.y()});
+  label(img, metres(first.y()), pt(y0 + Eigen::Vector2d(-44, 4)), 0.35);
+  label(img, metres(last.y()), pt(y1 + Eigen::Vector2d(-44, 4)), 0.35);
 
+  cell_px = static_cast<int>(std::lround(L.scale * std::min(g.spacing.x(), g.spacing.y())));  // as drawn
   const int thickness = std::max(1, cell_px / 20);
   for (const FieldArrow& a : L.arrows) {
     if (!a.direction) {

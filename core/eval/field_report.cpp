@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -75,22 +76,32 @@ GridCell nearestCell(const GridLayout& g, const Eigen::Vector2d& p) {
   return {axis(p.x(), g.origin.x(), g.spacing.x(), g.nx), axis(p.y(), g.origin.y(), g.spacing.y(), g.ny)};
 }
 
-// The rows of one home and method on the grid.
-VectorField fieldFrom(const GridLayout& g, const std::vector<const FieldRow*>& mine, const Dataset& ds) {
-  VectorField f = emptyField(g);
-  for (const FieldRow* r : mine) {
-    if (r->cell.i < 0 || r->cell.j < 0 || r->cell.i >= g.nx || r->cell.j >= g.ny)
-      throw std::invalid_argument("field rows: cell (" + std::to_string(r->cell.i) + ", " + std::to_string(r->cell.j) +
-                                  ") of " + r->current + " lies outside the grid of dataset " + ds.root.string());
-    f.direction[f.index(r->cell.i, r->cell.j)] = r->direction;
-  }
-  return f;
+void requireInside(const GridLayout& g, const FieldRow& r, const Dataset& ds) {
+  if (r.cell.i < 0 || r.cell.j < 0 || r.cell.i >= g.nx || r.cell.j >= g.ny)
+    throw std::invalid_argument("field rows: cell (" + std::to_string(r.cell.i) + ", " + std::to_string(r.cell.j) +
+                                ") of " + r.current + " lies outside the grid of dataset " + ds.root.string());
 }
 
-// Share of the rows' cells from which walking along the field reaches home.
-double returnRatio(const VectorField& f, const std::vector<const FieldRow*>& starts, const Eigen::Vector2d& home,
-                   const ReturnRatioOptions& rr) {
-  const GridLayout& g = f.grid;
+long long cellKey(const GridLayout& g, GridCell c) { return static_cast<long long>(c.j) * g.nx + c.i; }
+
+// The rows of one home and method by cell: as many entries as rows, whatever the grid's size.
+std::unordered_map<long long, std::optional<double>> cellDirections(const GridLayout& g,
+                                                                    const std::vector<const FieldRow*>& mine,
+                                                                    const Dataset& ds) {
+  std::unordered_map<long long, std::optional<double>> out;
+  out.reserve(mine.size());
+  for (const FieldRow* r : mine) {
+    requireInside(g, *r, ds);
+    out[cellKey(g, r->cell)] = r->direction;
+  }
+  return out;
+}
+
+// Share of the rows' cells from which walking along the field reaches home. A walk that
+// reaches a cell without a row (or a failed one, or home's own) is lost there.
+double returnRatio(const GridLayout& g, const std::vector<const FieldRow*>& starts, const Eigen::Vector2d& home,
+                   const ReturnRatioOptions& rr, const Dataset& ds) {
+  const auto field = cellDirections(g, starts, ds);
   const double spacing = std::min(g.spacing.x(), g.spacing.y());
   const double step = rr.step.value_or(spacing), radius = rr.radius.value_or(1.5 * spacing);
   const int max_steps = rr.max_steps.value_or(2 * (g.nx + g.ny));
@@ -104,10 +115,9 @@ double returnRatio(const VectorField& f, const std::vector<const FieldRow*>& sta
         break;
       }
       if (s == max_steps) break;
-      const GridCell c = nearestCell(g, p);
-      const auto& d = f.at(c.i, c.j);
-      if (!d) break;  // a failed cell (or home's own) gives no vector: the walk is lost
-      p += step * Eigen::Vector2d(std::cos(*d), std::sin(*d));
+      const auto it = field.find(cellKey(g, nearestCell(g, p)));
+      if (it == field.end() || !it->second) break;
+      p += step * Eigen::Vector2d(std::cos(*it->second), std::sin(*it->second));
     }
   }
   return static_cast<double>(returned) / static_cast<double>(starts.size());
@@ -170,7 +180,7 @@ std::vector<FieldSummary> summarizeField(const std::vector<FieldRow>& rows, cons
       s.aae_median = sum->median;
       s.aae_p90 = sum->p90;
     }
-    s.return_ratio = returnRatio(fieldFrom(grid, mine, ds), mine, homePosition(ds, s.home), rr);
+    s.return_ratio = returnRatio(grid, mine, homePosition(ds, s.home), rr, ds);
     out.push_back(std::move(s));
   }
   return out;
@@ -178,7 +188,13 @@ std::vector<FieldSummary> summarizeField(const std::vector<FieldRow>& rows, cons
 
 VectorField fieldOf(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,
                     const std::string& method) {
-  return fieldFrom(requireGrid(ds), rowsOf(rows, home, method), ds);
+  const GridLayout& g = requireGrid(ds);
+  VectorField f = emptyField(g);
+  for (const FieldRow* r : rowsOf(rows, home, method)) {
+    requireInside(g, *r, ds);
+    f.direction[f.index(r->cell.i, r->cell.j)] = r->direction;
+  }
+  return f;
 }
 
 std::string fieldRowsCsv(const std::vector<FieldRow>& rows) {
@@ -332,12 +348,19 @@ FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset
   L.title = method + ", home " + home + ": AAE " + cellText(L.summary.aae_mean, 1, deg) + " deg (median " +
             cellText(L.summary.aae_median, 1, deg) + "), RR " + cellText(L.summary.return_ratio, 2, 1.0);
   L.home = homePosition(ds, home);
+  // The cells that have rows, not the declared grid: a plot costs what the rows span.
+  L.first = L.last = mine.front()->cell;
+  for (const FieldRow* r : mine) {
+    L.first = {std::min(L.first.i, r->cell.i), std::min(L.first.j, r->cell.j)};
+    L.last = {std::max(L.last.i, r->cell.i), std::max(L.last.j, r->cell.j)};
+  }
   const Eigen::Vector2d half = 0.5 * g.spacing;
-  L.area.extend(g.origin - half);
-  L.area.extend(g.position({g.nx - 1, g.ny - 1}) + half);
+  L.area.extend(g.position(L.first) - half);
+  L.area.extend(g.position(L.last) + half);
   L.area.extend(L.home - half);
   L.area.extend(L.home + half);
   const double spacing = std::min(g.spacing.x(), g.spacing.y());
+  cell_px = std::min(cell_px, kMaxFieldPlotPx * spacing / L.area.sizes().maxCoeff());  // sparse cells far apart
   L.scale = cell_px / spacing;
   L.left = 48;
   L.top = 34;
@@ -373,17 +396,19 @@ std::string fieldQuiverSvg(const std::vector<FieldRow>& rows, const Dataset& ds,
   const Eigen::Vector2d lo = L.px(L.area.min()), hi = L.px(L.area.max());
   svg.rect(lo.x(), hi.y(), hi.x() - lo.x(), lo.y() - hi.y(), strokeStyle("#000000", 1));
   const GridLayout& g = *ds.grid;
-  for (int i = 0; i < g.nx; ++i) {
+  for (int i = L.first.i; i <= L.last.i; ++i) {
     const double x = g.position({i, 0}).x();
     const Eigen::Vector2d p = L.px({x, L.area.min().y()});
     svg.line(p.x(), p.y(), p.x(), p.y() + 4, strokeStyle("#000000"));
-    if (i == 0 || i == g.nx - 1) svg.text(p.x(), p.y() + 16, formatShort(x, 2), textStyle(10, SvgAnchor::Middle));
+    if (i == L.first.i || i == L.last.i)
+      svg.text(p.x(), p.y() + 16, formatShort(x, 2), textStyle(10, SvgAnchor::Middle));
   }
-  for (int j = 0; j < g.ny; ++j) {
+  for (int j = L.first.j; j <= L.last.j; ++j) {
     const double y = g.position({0, j}).y();
     const Eigen::Vector2d p = L.px({L.area.min().x(), y});
     svg.line(p.x() - 4, p.y(), p.x(), p.y(), strokeStyle("#000000"));
-    if (j == 0 || j == g.ny - 1) svg.text(p.x() - 6, p.y() + 4, formatShort(y, 2), textStyle(10, SvgAnchor::End));
+    if (j == L.first.j || j == L.last.j)
+      svg.text(p.x() - 6, p.y() + 4, formatShort(y, 2), textStyle(10, SvgAnchor::End));
   }
   svg.text((lo.x() + hi.x()) / 2, L.height - 8, "x, y in m; arrow: homing direction, colour: its error",
            textStyle(10, SvgAnchor::Middle));

@@ -91,7 +91,8 @@ struct FieldArrow {
 struct FieldPlotLayout {
   FieldSummary summary;            // with default return-ratio options
   std::string title;               // "METHOD, home HOME: AAE ..., RR ..."
-  Eigen::AlignedBox2d area;        // m, the grid cells +- half a spacing, and home
+  Eigen::AlignedBox2d area;        // m, the rows' cells +- half a spacing, and home
+  GridCell first, last;            // the corners of the rows' cells (the axes' ticks)
   Eigen::Vector2d home{0, 0};      // m
   double scale = 1.0;              // px per m
   double left = 0, top = 0;        // px, where area's (min x, max y) corner is drawn
@@ -103,6 +104,8 @@ struct FieldPlotLayout {
     return {left + scale * (world.x() - area.min().x()), top + scale * (area.max().y() - world.y())};
   }
 };
+// Largest side of a plot's area (px): cells far apart on a large grid get smaller than cell_px.
+inline constexpr double kMaxFieldPlotPx = 4000;
 // Throws std::invalid_argument when no row has this home and method (or cell_px < 4).
 // `rr` as given to summarizeField (the title's return ratio).
 FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset& ds, const std::string& home,

@@ -12,6 +12,12 @@ add_test(NAME cli_interrupt_leaves_nothing
   COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_interrupt.sh $<TARGET_FILE:hominglab-cli>)
 set_tests_properties(cli_interrupt_leaves_nothing PROPERTIES TIMEOUT 300)
 
+# field's peak memory and plots follow the snapshots, not the grid size a dataset declares.
+add_test(NAME cli_memory_follows_snapshots
+  COMMAND /usr/bin/python3 ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_memory_scaling.py $<TARGET_FILE:hominglab-cli>
+          ${HOMINGLAB_SOURCE_ROOT})
+set_tests_properties(cli_memory_follows_snapshots PROPERTIES TIMEOUT 300)
+
 # kill -9 during extract leaves a valid cache; the resumed run's features equal a cache-less run's.
 add_test(NAME cli_extract_kill_resumes
   COMMAND bash ${HOMINGLAB_SOURCE_ROOT}/tests/cli/check_extract_kill.sh $<TARGET_FILE:hominglab-cli> ${HOMINGLAB_SOURCE_ROOT})

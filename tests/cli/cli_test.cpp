@@ -75,6 +75,32 @@ TEST(Cli, InfoExitsTwoWithReasonsOnBadInput) {
   EXPECT_EQ(cli({"info"}).code, 2);  // usage
 }
 
+// Dataset::warnings: info lists them in its summary, every other command repeats them on stderr
+// (the run goes on: a real recording may do this).
+TEST(Cli, WarningsAreShownByInfoAndRepeatedByTheOtherCommands) {
+  test::TempDir tmp;
+  const auto dir = tmp.path() / "lab";
+  fs::copy(test::sourceRoot() / "datasets" / "lab-stereo", dir, fs::copy_options::recursive);
+  std::string csv = test::readText(dir / "snapshots.csv");
+  const auto row = csv.find("\ng_2_0,");
+  ASSERT_NE(row, std::string::npos);
+  const auto x = csv.find(",1,", row);  // g_2_0 stands at x = 1 m, its cell's position
+  ASSERT_NE(x, std::string::npos);
+  test::writeText(dir / "snapshots.csv", csv.replace(x, 3, ",1.8,"));
+  auto r = cli({"info", "--quick", dir.string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("warnings  1\n  " + (dir / "snapshots.csv").string() +
+                       ": 1 snapshot(s) lie more than half a grid spacing"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("'g_2_0' (line 6): cell (2, 0) is at (1, -1) m, its pose at (1.8, -1) m"), std::string::npos);
+  r = cli({"home", dir.string(), "--home", "home", "--current", "g_0_0", "--method", "alv"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.rfind("warning: " + (dir / "snapshots.csv").string() + ": 1 snapshot(s) lie", 0), 0u) << r.err;
+  r = cli({"info", "--quick", (test::sourceRoot() / "datasets" / "lab-stereo").string()});
+  EXPECT_EQ(r.out.find("warnings"), std::string::npos) << r.out;  // the sample itself is consistent
+}
+
 TEST(Cli, SimulateWritesAValidDatasetDeterministically) {
   test::TempDir tmp;
   const std::vector<std::string> base = {"simulate",

@@ -1,7 +1,8 @@
+find_package(ZLIB REQUIRED)  # png_decode_test writes PNGs that OpenCV cannot (palettes, grey + alpha)
 hominglab_add_test(dataset_test
   SOURCES image_io_test.cpp native_format_test.cpp bad_input_test.cpp view_spec_test.cpp view_cloud_test.cpp
-          dataset_fixtures.cpp
-  DEPS hl_dataset opencv_imgcodecs)
+          image_decode_test.cpp dataset_fixtures.cpp
+  DEPS hl_dataset opencv_imgcodecs ZLIB::ZLIB)
 
 # Importers: recordings in each layout are written by the tests (the simulator renders the
 # ones whose content matters); the real samples come from ../shared/datasets.

@@ -183,20 +183,65 @@ TEST_F(BadInput, ByteOrderMarkIsNotAColumnName) {
   EXPECT_TRUE(validateDataset(loadDataset(dir_)).ok());
 }
 
-// A huge field is quoted in part: the error stays short (a 10 MB line came back whole).
+// A long field is quoted in part: the error stays short (a 10 MB line came back whole).
 TEST_F(BadInput, HugeFieldsAreQuotedShort) {
   const std::string t = csv();
   const size_t row = t.find('\n') + 1, comma = t.find(',', t.find(',', row) + 1);  // after id and set
-  setCsv(t.substr(0, comma + 1) + std::string(1000000, 'x') + t.substr(t.find(',', comma + 1)));
+  setCsv(t.substr(0, comma + 1) + std::string(60000, 'x') + t.substr(t.find(',', comma + 1)));
   try {
     (void)loadDataset(dir_);
-    FAIL() << "a 1 MB non-number was accepted";
+    FAIL() << "a 60 kB non-number was accepted";
   } catch (const DatasetError& e) {
     const std::string m = e.what();
     EXPECT_LT(m.size(), 1500u);
     EXPECT_NE(m.find("snapshots.csv:2"), std::string::npos) << m.substr(0, 200);
     EXPECT_NE(m.find("more bytes not shown"), std::string::npos) << m.substr(0, 200);
   }
+}
+
+// Work per line is bounded: a line above 64 KiB is refused before any parser sees it (a 1 MB
+// line kept the GUI busy for 10 to 15 s), in every text file an importer reads.
+TEST_F(BadInput, OverlongLinesAreRefused) {
+  const std::string t = csv();
+  setCsv(t + std::string(70000, 'x') + "\n");
+  expectError({"snapshots.csv:5", "line is 70000 bytes long", "65536"});
+  setCsv(t);
+  setYaml(yaml() + "# " + std::string(100000, '-') + "\n");
+  expectError({"dataset.yaml:", "line is 100002 bytes long"});
+}
+
+// Cross-row consistency (dataset/consistency.h): two snapshots of a set in one cell is an
+// error; a pose far from its cell and sonar beyond the sensor's range load with a warning.
+TEST_F(BadInput, TwoSnapshotsOfASetInOneCell) {
+  EXPECT_TRUE(loadDataset(dir_).warnings.empty());  // the fixture is consistent
+  editCsv("s1,current,", "s1,home,");               // home is in (0, 1), s1 in (1, 1)
+  editCsv(",1,1,", ",0,1,");
+  expectError({"snapshots.csv:3", "cell", "'home' (line 2) and 's1' (line 3) of set 'home'", "grid cell (0, 1)"});
+  editCsv("s1,home,", "s1,current,");  // the same cell in another set is a home taken on the grid
+  EXPECT_NO_THROW(loadDataset(dir_));
+}
+
+TEST_F(BadInput, PoseFarFromItsCellWarns) {
+  editCsv("s1,current,0.5,-0.25,", "s1,current,1.5,-0.25,");  // cell (1, 1) is at (0.5, -0.25)
+  const Dataset ds = loadDataset(dir_);
+  ASSERT_EQ(ds.warnings.size(), 1u);
+  for (const char* part :
+       {"snapshots.csv", "1 snapshot(s)", "half a grid spacing", "'s1' (line 3)", "(0.5, -0.25) m", "(1.5, -0.25) m"})
+    EXPECT_NE(ds.warnings[0].find(part), std::string::npos) << part << " not in: " << ds.warnings[0];
+}
+
+TEST_F(BadInput, SonarBeyondItsRangeWarns) {
+  editCsv(",0.5,0.6,0.7,", ",0.5,5.4,0.7,");  // 1.08 x the 5 m maximum: rounding, no warning
+  EXPECT_TRUE(loadDataset(dir_).warnings.empty());
+  editCsv(",0.5,5.4,0.7,", ",0.5,600,0.7,");
+  Dataset ds = loadDataset(dir_);
+  ASSERT_EQ(ds.warnings.size(), 1u);
+  EXPECT_NE(ds.warnings[0].find("1 sonar reading(s) in 1 snapshot(s) exceed the stated maximum range of 5 m"),
+            std::string::npos)
+      << ds.warnings[0];
+  EXPECT_NE(ds.warnings[0].find("largest 600 m, 'home' (line 2)"), std::string::npos) << ds.warnings[0];
+  EXPECT_NE(ds.warnings[0].find("millimetres"), std::string::npos) << ds.warnings[0];
+  EXPECT_TRUE(validateDataset(ds).ok());  // a warning, not an error: the images are fine
 }
 
 TEST_F(BadInput, PartialGroundTruthAndImu) {
@@ -238,8 +283,8 @@ TEST_F(BadInput, AbsurdSizesInMetadata) {
   const std::string original = yaml();
   editYaml("width: 8, height: 6", "width: 100000, height: 100000");
   expectError({"dataset.yaml:", "width", "between"});
-  // A declared grid drives the memory of every field: 100000 x 100000 cells for a handful of
-  // snapshots is refused at load (field died of std::bad_alloc naming nothing).
+  // Memory follows the snapshots (cli_memory_follows_snapshots), but 100000 x 100000 cells for a
+  // handful of snapshots is a typo: refused at load (field died of std::bad_alloc naming nothing).
   setYaml(original);
   const std::string y = yaml();
   const auto at = y.find("size: [");

@@ -21,6 +21,7 @@ Dataset smallDatasetMeta() {
   g.nx = 2;
   g.ny = 2;
   g.spacing = {0.5, 0.5};
+  g.origin = {0, -0.75};  // cells (0, 1) and (1, 1) where writeSmallDataset's home and s1 stand
   meta.grid = g;
   return meta;
 }

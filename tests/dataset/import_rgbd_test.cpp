@@ -5,6 +5,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli_runner.h"
+#include "dataset/image_io.h"
 #include "dataset/import_camera_pose.h"
 #include "dataset/import_imu.h"
 #include "dataset/import_rgbd_poses.h"
@@ -13,6 +18,9 @@
 #include "dataset/view.h"
 #include "geometry/angles.h"
 #include "import_fixtures.h"
+#include "sim/render.h"
+#include "sim/views.h"
+#include "sim/world.h"
 #include "testing.h"
 #include "util/errors.h"
 
@@ -152,6 +160,56 @@ TEST(ImportRgbdPoses, SideFileAndOptions) {
   ds = loadDataset(dir, o);
   EXPECT_DOUBLE_EQ(ds.views[0].pinhole.fy, 21.0);
   EXPECT_DOUBLE_EQ(ds.views[0].depth.scale, 0.0002);
+}
+
+// ICL-NUIM publishes fy = -480: its image rows run upwards. The same frame rendered with fy and
+// with -fy (and cy mirrored) is the same image upside down, and both load to the same 3D points.
+TEST(ImportRgbdPoses, NegativeFyIsAnImageWithRowsRunningUpwards) {
+  const World lab = makeWorld("lab");
+  ViewSpec down = simRgbdSpec(80, 60), up = down;
+  up.pinhole.fy = -down.pinhole.fy;
+  up.pinhole.cy = (down.pinhole.height - 1) - down.pinhole.cy;
+  const Pose pose{.x = -0.5, .y = 0.3, .heading = 0.4};
+  const View a = render(lab, down, pose, {.supersample = 1, .threads = 1});
+  const View b = render(lab, up, pose, {.supersample = 1, .threads = 1});
+  cv::Mat flipped;
+  cv::flip(a.image, flipped, 0);
+  EXPECT_LE(cv::norm(flipped, b.image, cv::NORM_INF), 1.0);  // rendered both ways: the same pixels (+-1: rounding)
+  cv::flip(a.depth, flipped, 0);
+  EXPECT_LT(cv::norm(flipped, b.depth, cv::NORM_INF), 1e-6);
+
+  test::TempDir tmp;
+  const DepthEncoding mm{DepthEncoding::Kind::Depth16, 0.001};
+  const auto write = [&](const std::string& name, const View& v) {
+    const fs::path dir = tmp.path() / name;
+    fs::create_directories(dir / "color");
+    cv::imwrite((dir / "color" / "1.png").string(), v.image);
+    test::writePgm(dir / "depth" / "1.pgm", encodeDepth(v.depth, mm));
+    test::writeText(dir / "pose.txt", "0 0 0 0 0 0 1\n");
+    return dir;
+  };
+  const auto k = [](const PinholeIntrinsics& p) { return LoadIntrinsics{p.fx, p.fy, p.cx, p.cy}; };
+  LoadOptions oa, ob;
+  oa.intrinsics = k(down.pinhole);
+  ob.intrinsics = k(up.pinhole);  // was refused: "--intrinsics needs positive fx, fy"
+  oa.depth_scale_m = ob.depth_scale_m = 0.001;
+  const Dataset da = loadDataset(write("down", a), oa), db = loadDataset(write("up", b), ob);
+  ASSERT_LT(db.views[0].pinhole.fy, 0);
+  const View va = loadViews(da, da.snapshots[0])[0], vb = loadViews(db, db.snapshots[0])[0];
+  int compared = 0;
+  for (int v = 0; v < 60; v += 7)
+    for (int u = 0; u < 80; u += 9) {
+      const auto pa = va.point({double(u), double(59 - v)}), pb = vb.point({double(u), double(v)});
+      ASSERT_EQ(pa.has_value(), pb.has_value()) << u << ", " << v;
+      if (!pa) continue;
+      EXPECT_LT((*pa - *pb).norm(), 1e-9) << u << ", " << v;
+      ++compared;
+    }
+  EXPECT_GT(compared, 60);  // of 90 sampled pixels, the rest see no depth (none here: the lab is closed)
+  // The issue's own flag: ICL-NUIM's published intrinsics, accepted as given.
+  const auto r = test::runCli({"info", "--quick", (tmp.path() / "up").string(), "--intrinsics",
+                               "481.2,-480,319.5,239.5", "--depth-scale", "0.001"});
+  EXPECT_EQ(r.code, 0) << r.err;
 }
 
 TEST(ImportTum, AssociatesByNearestTimestamp) {

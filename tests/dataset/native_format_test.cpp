@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string_view>
+#include <vector>
 
 #include "dataset/load.h"
 #include "dataset/native_format.h"
@@ -13,6 +15,28 @@ namespace hl {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The GUI's Open shows this progress and its Cancel stops the load between snapshots.
+TEST(NativeFormat, LoadingReportsProgressPerSnapshotAndCancels) {
+  test::TempDir tmp;
+  const auto dir = test::writeSmallDataset(tmp.path());
+  std::vector<double> fractions;
+  const Dataset ds = loadDataset(dir, LoadOptions{}, JobContext(nullptr, [&](double f, std::string_view what) {
+                                   EXPECT_EQ(what, "checking files");
+                                   fractions.push_back(f);
+                                 }));
+  EXPECT_EQ(fractions, (std::vector<double>{1.0 / 3, 2.0 / 3, 1.0}));
+  CancelFlag cancel{false};
+  int reports = 0;
+  EXPECT_THROW(loadDataset(dir, LoadOptions{},
+                           JobContext(&cancel,
+                                      [&](double, std::string_view) {
+                                        ++reports;
+                                        cancel = true;
+                                      })),
+               Cancelled);
+  EXPECT_EQ(reports, 1);  // stopped before the second snapshot's files
+}
 
 TEST(NativeFormat, RoundTripKeepsEveryField) {
   test::TempDir tmp;

@@ -3,14 +3,17 @@
 #include <gtest/gtest.h>
 #include <QApplication>
 #include <QDropEvent>
+#include <QLabel>
 #include <QMenu>
 #include <QMimeData>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QToolButton>
 #include <QUrl>
 
 #include "sample_dataset.h"
 #include "testing.h"
+#include "widgets/dataset_panel.h"
 #include "widgets/image_view.h"
 #include "widgets/sensor_panel.h"
 #include "widgets/snapshot_list.h"
@@ -208,6 +211,47 @@ TEST_F(WindowFixture, OpenRecentListsOpenedDatasetsAndPrunesMissingOnes) {
   e = entries();
   ASSERT_EQ(e.size(), 1);
   EXPECT_EQ(e[0], q(b));
+}
+
+// What loading found odd but a real recording may do (Dataset::warnings) stands above the list,
+// and goes with its dataset.
+TEST_F(WindowFixture, TheDatasetsWarningsAreShownUntilAnotherOpens) {
+  const auto dir = sample("odd");
+  const std::string csv = test::readText(dir / "snapshots.csv");
+  const auto at = csv.find(",0.75,");  // s0's second sonar reading
+  ASSERT_NE(at, std::string::npos) << csv;
+  test::writeText(dir / "snapshots.csv", std::string(csv).replace(at, 6, ",750,"));
+  ASSERT_TRUE(openAndWait(dir));
+  QLabel* w = window->datasetPanel()->warnings();
+  EXPECT_TRUE(w->isVisible());
+  EXPECT_TRUE(w->text().contains("1 sonar reading(s) in 1 snapshot(s) exceed")) << w->text().toStdString();
+  EXPECT_TRUE(w->text().contains("millimetres")) << w->text().toStdString();
+  EXPECT_TRUE(errors.isEmpty());  // a warning, not an error
+  ASSERT_TRUE(openAndWait(sample("plain")));
+  EXPECT_FALSE(w->isVisible());
+}
+
+// The status bar's Cancel stops a dataset load too (it checks between snapshots); nothing opens,
+// nothing is reported, and the next open works.
+TEST_F(WindowFixture, CancelStopsALoad) {
+  QToolButton* cancel = nullptr;
+  for (QToolButton* b : window->findChildren<QToolButton*>())
+    if (b->text() == "Cancel") cancel = b;
+  ASSERT_NE(cancel, nullptr);
+  const auto dir = sample("four", 4);  // the sample grid holds 4
+  QSignalSpy opened(window.get(), &MainWindow::datasetOpened);
+  QSignalSpy reported(window.get(), &MainWindow::errorReported);
+  window->openDataset(q(dir));
+  EXPECT_TRUE(window->isLoading());
+  EXPECT_TRUE(cancel->isVisible());
+  cancel->click();
+  EXPECT_FALSE(window->isLoading());
+  EXPECT_FALSE(opened.wait(1000));  // the job comes back and is dropped
+  EXPECT_EQ(reported.count(), 0);
+  EXPECT_EQ(window->dataset(), nullptr);
+  EXPECT_FALSE(cancel->isVisible());
+  ASSERT_TRUE(openAndWait(dir));
+  EXPECT_EQ(window->snapshotList()->model()->rowCount(), 4);
 }
 
 TEST_F(WindowFixture, CloseDatasetReturnsToTheStart) {

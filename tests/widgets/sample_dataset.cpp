@@ -54,7 +54,7 @@ Snapshot sampleSnapshot(int k) {
   s.set = k == 0 ? kSetHome : kSetCurrent;
   Pose gt;
   gt.x = 0.5 * k;
-  gt.y = -0.25 * k;
+  gt.y = 1.0 * k;  // at its cell (k, 2k): Dataset::warnings stays empty
   gt.heading = deg2rad(10.0 * k);
   s.ground_truth = gt;
   if (k != 1) {

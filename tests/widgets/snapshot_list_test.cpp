@@ -31,7 +31,7 @@ TEST(SnapshotListModel, RowsFollowTheDataset) {
   EXPECT_EQ(cell(m, 0, SnapshotListModel::Set), "home");
   EXPECT_EQ(cell(m, 2, SnapshotListModel::Set), "current");
   EXPECT_EQ(cell(m, 2, SnapshotListModel::X), "1.000");
-  EXPECT_EQ(cell(m, 2, SnapshotListModel::Y), "-0.500");
+  EXPECT_EQ(cell(m, 2, SnapshotListModel::Y), "2.000");
   EXPECT_EQ(cell(m, 2, SnapshotListModel::Heading), QString::fromUtf8("20.0°"));
   EXPECT_EQ(cell(m, 2, SnapshotListModel::Cell), "2, 4");
   EXPECT_EQ(cell(m, 3, SnapshotListModel::Set), absentText());
