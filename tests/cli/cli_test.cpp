@@ -101,6 +101,31 @@ TEST(Cli, WarningsAreShownByInfoAndRepeatedByTheOtherCommands) {
   EXPECT_EQ(r.out.find("warnings"), std::string::npos) << r.out;  // the sample itself is consistent
 }
 
+// Every --threads refuses -1 the same way with a short message (simulate accepted -1 while
+// extract refused it; range messages printed 300-digit limits), before any work.
+TEST(Cli, ThreadCountsAreCheckedAlikeWithShortMessages) {
+  const std::string ds = (test::sourceRoot() / "datasets" / "lab-stereo").string();
+  test::TempDir tmp;
+  const std::vector<std::vector<std::string>> runs = {
+      {"simulate", (tmp.path() / "out").string()},
+      {"extract", ds},
+      {"experiment", "rhsv-tilt", "--out", (tmp.path() / "exp").string()},
+      {"field", ds, "--home", "home", "--out", (tmp.path() / "f.csv").string()},
+      {"playback", ds, "--home", "home", "--start", "g_0_0", "--out", (tmp.path() / "run").string()}};
+  for (auto args : runs) {
+    for (const std::string bad : {"-1", "99999999999999999999"}) {
+      auto a = args;
+      a.insert(a.end(), {"--threads", bad});
+      const auto r = cli(a);
+      EXPECT_EQ(r.code, 2) << args[0] << " --threads " << bad << ": " << r.err;
+      EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+      EXPECT_LT(r.err.size(), 200u) << r.err;
+    }
+  }
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
+  EXPECT_FALSE(fs::exists(tmp.path() / "f.csv"));
+}
+
 TEST(Cli, SimulateWritesAValidDatasetDeterministically) {
   test::TempDir tmp;
   const std::vector<std::string> base = {"simulate",
