@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -52,6 +54,56 @@ std::vector<Pair> pairList(const Dataset& ds, const std::vector<std::string>& ho
   return pairs;
 }
 
+// Each home's view and features, prepared by the first pair that needs it, shared by the
+// others running at the same time and released after its last pair: a field decodes and
+// extracts its home once, and holds at most one prepared view per worker.
+class PreparedHomes {
+ public:
+  using Entry = std::shared_ptr<const PreparedView>;
+
+  PreparedHomes(const Dataset& ds, const FeatureOptions& o, FeatureCache* cache, const std::vector<const Pair*>& todo)
+      : ds_(ds), options_(o), cache_(cache) {
+    for (const Pair* p : todo) ++slots_[p->home].pairs_left;
+  }
+
+  Entry get(const Snapshot* home) {
+    std::shared_future<Entry> ready;
+    std::promise<Entry> mine;
+    bool prepare = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      Slot& s = slots_[home];
+      prepare = !s.ready.valid();
+      if (prepare) s.ready = mine.get_future().share();
+      ready = s.ready;
+    }
+    if (!prepare) return ready.get();  // prepared, or being prepared by another worker
+    try {
+      mine.set_value(std::make_shared<const PreparedView>(prepareView(ds_, *home, options_, cache_)));
+    } catch (...) {
+      mine.set_exception(std::current_exception());  // every waiting pair fails the same way
+    }
+    return ready.get();
+  }
+
+  void done(const Snapshot* home) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Slot& s = slots_[home];
+    if (--s.pairs_left == 0) s.ready = {};
+  }
+
+ private:
+  struct Slot {
+    int pairs_left = 0;
+    std::shared_future<Entry> ready;
+  };
+  const Dataset& ds_;
+  const FeatureOptions& options_;
+  FeatureCache* cache_;
+  std::mutex mutex_;
+  std::map<const Snapshot*, Slot> slots_;
+};
+
 // The header line of fieldRowsCsv() (the journal stores the rows without it).
 const std::string& csvHeader() {
   static const std::string header = fieldRowsCsv({});
@@ -60,8 +112,8 @@ const std::string& csvHeader() {
 
 // One pair: extract and match once, run every method, one row per method.
 std::vector<FieldRow> computePair(const Dataset& ds, const Pair& p, long long index, const GridFieldOptions& o,
-                                  FeatureCache* cache) {
-  const PairComparison compared = comparePair(ds, *p.home, *p.current, o.features, cache, o.methods, o.homing);
+                                  FeatureCache* cache, const PreparedView& home) {
+  const PairComparison compared = comparePair(ds, home, *p.home, *p.current, o.features, cache, o.methods, o.homing);
   const PairMatches& m = compared.pair;
   const std::vector<MethodResult>& results = compared.results;
   const Pose& cur = *p.current->ground_truth;
@@ -203,6 +255,9 @@ std::vector<FieldRow> computeGridField(const Dataset& ds, const std::vector<std:
     rows[s] = readPairRows(it->second, pairs[static_cast<size_t>(mine[s])], mine[s], o, journal_name);
   }
 
+  std::vector<const Pair*> todo_pairs;
+  for (size_t s : todo) todo_pairs.push_back(&pairs[static_cast<size_t>(mine[s])]);
+  PreparedHomes homes_ready(ds, o.features, cache, todo_pairs);
   std::mutex progress_mutex;
   size_t finished = mine.size() - todo.size();
   if (!mine.empty()) ctx.report(static_cast<double>(finished) / static_cast<double>(mine.size()), "pairs");
@@ -213,7 +268,8 @@ std::vector<FieldRow> computeGridField(const Dataset& ds, const std::vector<std:
     const Pair& p = pairs[static_cast<size_t>(k)];
     // Every row goes through its CSV text, so that a fresh, a resumed and a merged run hold
     // bit-identical values.
-    const std::string csv = fieldRowsCsv(computePair(ds, p, k, o, cache));
+    const std::string csv = fieldRowsCsv(computePair(ds, p, k, o, cache, *homes_ready.get(p.home)));
+    homes_ready.done(p.home);
     const std::string payload = csv.substr(csvHeader().size());
     rows[s] = readPairRows(payload, p, k, o, "grid field");
     if (journal) journal->record(k, payload);

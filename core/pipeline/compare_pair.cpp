@@ -16,12 +16,32 @@ PairComparison matchPair(const Dataset& ds, const Snapshot& home, const Snapshot
   return c;
 }
 
+namespace {
+
+void checkMethods(const std::vector<std::string>& methods, const HomingOptions& homing) {
+  for (const auto& m : methods)
+    if (const std::string e = checkMethodOptions(m, homing); !e.empty()) throw std::invalid_argument(e);
+}
+
+}  // namespace
+
 PairComparison comparePair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
                            const FeatureOptions& features, FeatureCache* cache, const std::vector<std::string>& methods,
                            const HomingOptions& homing) {
-  for (const auto& m : methods)
-    if (const std::string e = checkMethodOptions(m, homing); !e.empty()) throw std::invalid_argument(e);
+  checkMethods(methods, homing);
   PairComparison c = matchPair(ds, home, current, features, cache);
+  c.results = runMethods(c.input, methods, homing, c.truth);
+  return c;
+}
+
+PairComparison comparePair(const Dataset& ds, const PreparedView& home_view, const Snapshot& home,
+                           const Snapshot& current, const FeatureOptions& features, FeatureCache* cache,
+                           const std::vector<std::string>& methods, const HomingOptions& homing) {
+  checkMethods(methods, homing);
+  PairComparison c;
+  c.pair = matchPrepared(home_view, prepareView(ds, current, features, cache), features);
+  c.input = homingInput(c.pair, home, current, ds);
+  if (home.ground_truth && current.ground_truth) c.truth = homingTruth(*current.ground_truth, *home.ground_truth);
   c.results = runMethods(c.input, methods, homing, c.truth);
   return c;
 }

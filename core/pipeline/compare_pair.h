@@ -40,5 +40,9 @@ PairComparison matchPair(const Dataset& ds, const Snapshot& home, const Snapshot
 PairComparison comparePair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
                            const FeatureOptions& features, FeatureCache* cache, const std::vector<std::string>& methods,
                            const HomingOptions& homing);
+// The same with the home's view and features prepared once (prepareView) for many currents.
+PairComparison comparePair(const Dataset& ds, const PreparedView& home_view, const Snapshot& home,
+                           const Snapshot& current, const FeatureOptions& features, FeatureCache* cache,
+                           const std::vector<std::string>& methods, const HomingOptions& homing);
 
 }  // namespace hl

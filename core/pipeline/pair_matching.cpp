@@ -9,8 +9,6 @@
 
 namespace hl {
 
-namespace {}  // namespace
-
 std::string FeatureOptions::check() const {
   if (std::string e = extractor.check(); !e.empty()) return e;
   return match.check();
@@ -46,6 +44,31 @@ PairMatches matchSnapshots(const Dataset& ds, const Snapshot& home, const Snapsh
   if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
   const auto v = static_cast<size_t>(viewIndex(ds, options.view));
   return matchViews(loadViews(ds, home)[v], loadViews(ds, current)[v], options, cache);
+}
+
+PreparedView prepareView(const Dataset& ds, const Snapshot& s, const FeatureOptions& options, FeatureCache* cache) {
+  if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
+  PreparedView p;
+  p.view = loadViews(ds, s)[static_cast<size_t>(viewIndex(ds, options.view))];
+  const auto t0 = std::chrono::steady_clock::now();
+  p.features = cachedExtract(p.view, options.extractor, cache);
+  p.extract_seconds = secondsSince(t0);
+  return p;
+}
+
+PairMatches matchPrepared(const PreparedView& home, const PreparedView& current, const FeatureOptions& options) {
+  if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
+  PairMatches p;
+  p.home_view = home.view;  // cv::Mat headers: the pixels are shared, never written
+  p.current_view = current.view;
+  p.home = home.features;
+  p.current = current.features;
+  p.extract_seconds = current.extract_seconds;
+  const auto t1 = std::chrono::steady_clock::now();
+  p.result = matchFeatures(p.home_view, p.home, p.current_view, p.current, options.match);
+  p.correspondences = toCorrespondences(p.home_view, p.home, p.current_view, p.current, p.result);
+  p.match_seconds = secondsSince(t1);
+  return p;
 }
 
 HomingInput homingInput(const PairMatches& pair, const Snapshot& home, const Snapshot& current, const Dataset& ds) {

@@ -42,6 +42,17 @@ int viewIndex(const Dataset& ds, const std::string& name);
 // Extract (through the cache, which may be null), match and convert two loaded views.
 PairMatches matchViews(View home_view, View current_view, const FeatureOptions& options, FeatureCache* cache);
 
+// One snapshot's view with its features, decoded and extracted once and matched against many
+// (a field's home): matchPrepared gives what matchSnapshots gives, without doing that again.
+struct PreparedView {
+  View view;
+  FeatureSet features;
+  double extract_seconds = 0.0;
+};
+PreparedView prepareView(const Dataset& ds, const Snapshot& s, const FeatureOptions& options, FeatureCache* cache);
+// `extract_seconds` of the result counts the current view only.
+PairMatches matchPrepared(const PreparedView& home, const PreparedView& current, const FeatureOptions& options);
+
 PairMatches matchSnapshots(const Dataset& ds, const Snapshot& home, const Snapshot& current,
                            const FeatureOptions& options, FeatureCache* cache);
 

@@ -176,6 +176,33 @@ TEST_F(GridFieldTest, SameRowsForAnyThreadCount) {
   EXPECT_EQ(withoutTimes(one), withoutTimes(two));
 }
 
+// Each home is decoded and extracted once per field, not once per pair (--no-cache extracted
+// it 169 times): the cache is asked once per home and once per pair's current (18 lookups
+// for 16 pairs, where it was 32), and the rows equal those of fields computed one by one.
+TEST_F(GridFieldTest, TheHomeIsPreparedOncePerField) {
+  test::TempDir tmp;
+  FeatureCache cache((tmp.path() / "once.sqlite").string());
+  GridFieldOptions o;
+  o.methods = {"hsv", "rigid"};
+  o.threads = 2;
+  const std::vector<std::string> homes = {"home", "g_0_0"};  // 8 currents each
+  const auto rows = computeGridField(*lab_, homes, o, &cache, nullptr);
+  ASSERT_EQ(rows.size(), 32u);
+  const FeatureCache::Stats first = cache.stats();
+  EXPECT_EQ(first.hits + first.misses, 2 + 16);
+  const auto again = computeGridField(*lab_, homes, o, &cache, nullptr);
+  EXPECT_EQ(cache.stats().misses, first.misses);
+  EXPECT_EQ(cache.stats().hits, first.hits + 18);
+  EXPECT_EQ(withoutTimes(again), withoutTimes(rows));
+  std::vector<FieldRow> one_by_one;
+  for (const std::string& h : homes) {
+    auto part = computeGridField(*lab_, {h}, o, nullptr, nullptr);  // no cache at all
+    for (auto& r : part) r.pair += static_cast<long long>(one_by_one.size() / o.methods.size());
+    one_by_one.insert(one_by_one.end(), part.begin(), part.end());
+  }
+  EXPECT_EQ(withoutTimes(one_by_one), withoutTimes(rows));
+}
+
 TEST_F(GridFieldTest, ShardsTogetherAreTheWholeRun) {
   GridFieldOptions o;
   o.methods = {"hsv", "rigid"};
