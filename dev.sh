@@ -16,7 +16,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev libqt6opengl6-dev libgl-dev qt6-svg-dev
-  libopencv-dev libeigen3-dev libvtk9-dev libpng-dev libjpeg-dev
+  libopencv-dev libeigen3-dev libvtk9-dev libpng-dev libjpeg-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri python3

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "experiments/experiment_options.h"
 #include "experiments/experiments.h"
+#include "jobs/parallel.h"
 #include "parse.h"
 #include "util/atomic_file.h"
 #include "util/journal.h"
@@ -84,6 +85,7 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
   if (auto rc = parseArgs(app, sub, io)) return *rc;
 
   try {
+    const ThreadBudget budget(threads);
     ExperimentArgs a;
     a.threads = threads;
     size_t vi = 0, fi = 0;

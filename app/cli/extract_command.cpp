@@ -99,6 +99,7 @@ int runExtract(const std::vector<std::string>& args, Io io) {
     features.flags.apply();
     if (const std::string e = features.extractor.check(); !e.empty())
       throw std::invalid_argument("extractor options: " + e);
+    const ThreadBudget budget(threads);
     const Dataset ds = load.load(dataset, io);
     const std::vector<int> views = chosenViews(ds, features.view);
     cache = openCache(features);

@@ -18,6 +18,7 @@
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
 #include "homing/registry.h"
+#include "jobs/parallel.h"
 #include "parse.h"
 #include "snapshot_lookup.h"
 
@@ -84,6 +85,7 @@ int runField(const std::vector<std::string>& args, Io io) {
     r.plot = plot;
     r.restart = restart;
 
+    const ThreadBudget budget(o.threads);  // ours and OpenCV's together
     const Dataset ds = load.load(dataset, io);
     gridFieldSnapshots(ds);  // a dataset without a grid fails here, naming it
     r.homes = homeList(ds, home_text);

@@ -12,6 +12,7 @@
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
 #include "hominglab/version.h"
+#include "jobs/parallel.h"
 #include "parse.h"
 #include "playback/playback.h"
 #include "playback/playback_option_table.h"
@@ -105,6 +106,7 @@ int runPlayback(const std::vector<std::string>& args, Io io) {
     if (!preset.empty()) applyNamedPreset(preset, po.homing);
     features.flags.apply();  // over the preset
     po.features = features.options();
+    const ThreadBudget budget(wo.render.threads);
     PlaybackRequest r;
     r.options = po;
     r.preset = preset;

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "geometry/angles.h"
+#include "jobs/parallel.h"
 #include "option_flags.h"
 #include "parse.h"
 #include "sim/simulate_dataset.h"
@@ -58,6 +59,7 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
 
   try {
     flags.apply();
+    const ThreadBudget budget(o.threads);
     SimulationRequest r = simulationRequest(o);
     for (size_t k = 0; k < homes.size(); ++k)
       r.homes.push_back(parsePoseSpec(homes[k], "--home", k == 0 ? "home" : "home-" + std::to_string(k)));
