@@ -141,14 +141,18 @@ Dataset loadDataset(const fs::path& path, const LoadOptions& opt, const JobConte
     if (s.views.size() != ds.views.size())
       throw DatasetError(ds.table, s.line, "", "snapshot '" + s.id + "' does not list a file for every view");
   const size_t n = ds.snapshots.size();
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = 0, permille = 0; k < n; ++k) {
     ctx.throwIfCancelled();
     const Snapshot& s = ds.snapshots[k];
     if (imp->checkFiles)
       imp->checkFiles(ds, s);
     else
       for (size_t i = 0; i < ds.views.size(); ++i) checkPlainView(ds, s, i);
-    ctx.report(double(k + 1) / double(n), "checking files");
+    // At most a thousand reports, however many snapshots (the GUI queues each one).
+    if (const size_t now = (k + 1) * 1000 / n; now != permille) {  // the last is 1000: always reported
+      permille = now;
+      ctx.report(double(k + 1) / double(n), "checking files");
+    }
   }
   checkConsistency(ds);
   return ds;
