@@ -2,6 +2,7 @@
 hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     bench_command.cpp
+    bench_field.cpp
     commands.cpp
     convert_command.cpp
     experiment_command.cpp

@@ -171,7 +171,8 @@ int runBenchFeatures(const std::vector<std::string>& args, Io io) {
 
 int runBench(const std::vector<std::string>& args, Io io) {
   if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
-    (args.size() < 2 ? io.err : io.out) << "usage: hominglab-cli bench features [options]   (bench features --help)\n";
+    (args.size() < 2 ? io.err : io.out)
+        << "usage: hominglab-cli bench features|field [options]   (bench features --help, bench field --help)\n";
     return args.size() < 2 ? kExitBadInput : kExitOk;
   }
   std::vector<std::string> sub(args.begin() + 1, args.end());
@@ -179,7 +180,11 @@ int runBench(const std::vector<std::string>& args, Io io) {
     sub[0] = args[0] + " features";
     return runBenchFeatures(sub, io);
   }
-  io.err << "hominglab-cli bench: unknown benchmark '" << args[1] << "' (features)\n";
+  if (args[1] == "field") {
+    sub[0] = args[0] + " field";
+    return runBenchField(sub, io);
+  }
+  io.err << "hominglab-cli bench: unknown benchmark '" << args[1] << "' (features, field)\n";
   return kExitBadInput;
 }
 

@@ -48,6 +48,7 @@ int runOptionTable(const std::vector<std::string>& args, Io io);  // "options"
 std::string optionsReferenceMarkdown();
 int runHome(const std::vector<std::string>& args, Io io);
 int runBench(const std::vector<std::string>& args, Io io);
+int runBenchField(const std::vector<std::string>& args, Io io);  // "bench field"
 int runExperiment(const std::vector<std::string>& args, Io io);
 int runField(const std::vector<std::string>& args, Io io);
 int runPlayback(const std::vector<std::string>& args, Io io);

@@ -126,6 +126,25 @@ TEST(Cli, ThreadCountsAreCheckedAlikeWithShortMessages) {
   EXPECT_FALSE(fs::exists(tmp.path() / "f.csv"));
 }
 
+// bench field prints every floor, stage and whole-field time with its ratio (what it measures
+// is speed, so only the form and the signs are checked here).
+TEST(Cli, BenchFieldTimesEachStageAgainstItsFloor) {
+  const auto r = cli({"bench", "field", (test::sourceRoot() / "datasets" / "lab-stereo").string(), "--home", "home",
+                      "--method", "alv", "--threads", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* line : {"decode every view", "cv::SIFT::detectAndCompute per view",
+                           "BFMatcher::knnMatch (k = 2) per pair", "the script's floor", "extractFeatures per view",
+                           "matchFeatures per pair", "field --no-cache", "field, empty cache", "field, warm cache"}) {
+    const auto at = r.out.find(line);
+    ASSERT_NE(at, std::string::npos) << line << " missing from:\n" << r.out;
+    const auto ratio = r.out.find("ratio ", at);
+    ASSERT_NE(ratio, std::string::npos);
+    EXPECT_GT(std::stod(r.out.substr(ratio + 6)), 0.0) << line;
+  }
+  EXPECT_NE(r.out.find("8 pairs"), std::string::npos) << r.out;
+  EXPECT_EQ(cli({"bench", "field", "--home", "home"}).code, 2);  // no dataset
+}
+
 TEST(Cli, SimulateWritesAValidDatasetDeterministically) {
   test::TempDir tmp;
   const std::vector<std::string> base = {"simulate",
