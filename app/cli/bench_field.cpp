@@ -85,31 +85,42 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
       else
         cv::cvtColor(im, grey[i], cv::COLOR_BGR2GRAY);
     }
+    // Each stage is timed with its results dropped as they come, as a script's loop drops them:
+    // kept, 170 views' results fragment the heap and every later pyramid is fresh pages from the
+    // kernel (measured: twice the time, mostly system time). What the next stage needs is
+    // computed again, untimed.
     const ExtractorOptions& e = o.features.extractor;
+    const auto bareSift = [&](int i, cv::Mat& d) {
+      std::vector<cv::KeyPoint> k;
+      cv::SIFT::create(0, e.sift_octave_layers, e.sift_contrast_threshold, e.sift_edge_threshold, e.sift_sigma)
+          ->detectAndCompute(grey[static_cast<size_t>(i)], cv::noArray(), k, d);
+    };
     const double sift = seconds([&] {
       parallelFor(n, threads, [&](int i) {
-        std::vector<cv::KeyPoint> k;
-        cv::SIFT::create(0, e.sift_octave_layers, e.sift_contrast_threshold, e.sift_edge_threshold, e.sift_sigma)
-            ->detectAndCompute(grey[static_cast<size_t>(i)], cv::noArray(), k, desc[static_cast<size_t>(i)]);
+        cv::Mat d;
+        bareSift(i, d);
       });
     });
+    parallelFor(n, threads, [&](int i) { bareSift(i, desc[static_cast<size_t>(i)]); });
     const double knn = seconds([&] {
       parallelFor(n - 1, threads, [&](int k) {
         std::vector<std::vector<cv::DMatch>> m;
         cv::BFMatcher(cv::NORM_L2).knnMatch(desc[0], desc[static_cast<size_t>(k + 1)], m, 2);
       });
     });
+    desc.clear();
+    const double extract = seconds(
+        [&] { parallelFor(n, threads, [&](int i) { (void)extractFeatures(views[static_cast<size_t>(i)], e); }); });
     std::vector<FeatureSet> features(views.size());
-    const double extract = seconds([&] {
-      parallelFor(n, threads,
-                  [&](int i) { features[static_cast<size_t>(i)] = extractFeatures(views[static_cast<size_t>(i)], e); });
-    });
+    parallelFor(n, threads,
+                [&](int i) { features[static_cast<size_t>(i)] = extractFeatures(views[static_cast<size_t>(i)], e); });
     const double match = seconds([&] {
       parallelFor(n - 1, threads, [&](int k) {
         const auto c = static_cast<size_t>(k + 1);
         (void)matchFeatures(views[0], features[0], views[c], features[c], o.features.match);
       });
     });
+    features.clear();
     const double no_cache = seconds([&] { (void)computeGridField(ds, {home}, o, nullptr, nullptr); });
     const auto path =
         std::filesystem::temp_directory_path() / ("hominglab-bench-field-" + std::to_string(::getpid()) + ".sqlite");
