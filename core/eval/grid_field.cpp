@@ -56,7 +56,9 @@ std::vector<Pair> pairList(const Dataset& ds, const std::vector<std::string>& ho
 
 // Each home's view and features, prepared by the first pair that needs it, shared by the
 // others running at the same time and released after its last pair: a field decodes and
-// extracts its home once, and holds at most one prepared view per worker.
+// extracts its home once, and holds at most one prepared view per worker. Waiting is safe:
+// prepareView runs no parallelFor of ours (OpenCV's loops run in OpenCV's own TBB arena), so
+// the preparing worker is never handed a pair of the same home to wait for.
 class PreparedHomes {
  public:
   using Entry = std::shared_ptr<const PreparedView>;
