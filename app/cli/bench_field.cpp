@@ -19,6 +19,7 @@
 #include "features/feature_cache.h"
 #include "features/matcher.h"
 #include "jobs/parallel.h"
+#include "jobs/timing.h"
 #include "parse.h"
 #include "pipeline/pair_matching.h"
 #include "snapshot_lookup.h"
@@ -31,7 +32,7 @@ template <class F>
 double seconds(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return secondsSince(t0);
 }
 
 void row(std::ostream& o, const std::string& what, double s, double floor) {

@@ -1,22 +1,22 @@
 #include "pipeline/compare_pair.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "homing/registry.h"
 
 namespace hl {
 
-PairComparison matchPair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
-                         const FeatureOptions& features, FeatureCache* cache) {
-  if (const std::string e = features.check(); !e.empty()) throw std::invalid_argument(e);
+namespace {
+
+// A matched pair with its homing input and, when both have ground truth, its truth.
+PairComparison withInput(PairMatches pair, const Snapshot& home, const Snapshot& current, const Dataset& ds) {
   PairComparison c;
-  c.pair = matchSnapshots(ds, home, current, features, cache);
+  c.pair = std::move(pair);
   c.input = homingInput(c.pair, home, current, ds);
   if (home.ground_truth && current.ground_truth) c.truth = homingTruth(*current.ground_truth, *home.ground_truth);
   return c;
 }
-
-namespace {
 
 void checkMethods(const std::vector<std::string>& methods, const HomingOptions& homing) {
   for (const auto& m : methods)
@@ -24,6 +24,12 @@ void checkMethods(const std::vector<std::string>& methods, const HomingOptions& 
 }
 
 }  // namespace
+
+PairComparison matchPair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
+                         const FeatureOptions& features, FeatureCache* cache) {
+  if (const std::string e = features.check(); !e.empty()) throw std::invalid_argument(e);
+  return withInput(matchSnapshots(ds, home, current, features, cache), home, current, ds);
+}
 
 PairComparison comparePair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
                            const FeatureOptions& features, FeatureCache* cache, const std::vector<std::string>& methods,
@@ -38,10 +44,8 @@ PairComparison comparePair(const Dataset& ds, const PreparedView& home_view, con
                            const Snapshot& current, const FeatureOptions& features, FeatureCache* cache,
                            const std::vector<std::string>& methods, const HomingOptions& homing) {
   checkMethods(methods, homing);
-  PairComparison c;
-  c.pair = matchPrepared(home_view, prepareView(ds, current, features, cache), features);
-  c.input = homingInput(c.pair, home, current, ds);
-  if (home.ground_truth && current.ground_truth) c.truth = homingTruth(*current.ground_truth, *home.ground_truth);
+  PairComparison c =
+      withInput(matchPrepared(home_view, prepareView(ds, current, features, cache), features), home, current, ds);
   c.results = runMethods(c.input, methods, homing, c.truth);
   return c;
 }

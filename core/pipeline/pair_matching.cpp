@@ -23,19 +23,24 @@ int viewIndex(const Dataset& ds, const std::string& name) {
   throw std::invalid_argument("dataset " + ds.root.string() + " has no view '" + name + "' (views: " + names + ")");
 }
 
+namespace {
+
+PreparedView prepare(View view, const ExtractorOptions& extractor, FeatureCache* cache) {
+  PreparedView p;
+  p.view = std::move(view);
+  const auto t0 = std::chrono::steady_clock::now();
+  p.features = cachedExtract(p.view, extractor, cache);
+  p.extract_seconds = secondsSince(t0);
+  return p;
+}
+
+}  // namespace
+
 PairMatches matchViews(View home_view, View current_view, const FeatureOptions& options, FeatureCache* cache) {
   if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
-  PairMatches p;
-  p.home_view = std::move(home_view);
-  p.current_view = std::move(current_view);
-  const auto t0 = std::chrono::steady_clock::now();
-  p.home = cachedExtract(p.home_view, options.extractor, cache);
-  p.current = cachedExtract(p.current_view, options.extractor, cache);
-  p.extract_seconds = secondsSince(t0);
-  const auto t1 = std::chrono::steady_clock::now();
-  p.result = matchFeatures(p.home_view, p.home, p.current_view, p.current, options.match);
-  p.correspondences = toCorrespondences(p.home_view, p.home, p.current_view, p.current, p.result);
-  p.match_seconds = secondsSince(t1);
+  const PreparedView home = prepare(std::move(home_view), options.extractor, cache);
+  PairMatches p = matchPrepared(home, prepare(std::move(current_view), options.extractor, cache), options);
+  p.extract_seconds += home.extract_seconds;
   return p;
 }
 
@@ -48,12 +53,7 @@ PairMatches matchSnapshots(const Dataset& ds, const Snapshot& home, const Snapsh
 
 PreparedView prepareView(const Dataset& ds, const Snapshot& s, const FeatureOptions& options, FeatureCache* cache) {
   if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
-  PreparedView p;
-  p.view = loadViews(ds, s)[static_cast<size_t>(viewIndex(ds, options.view))];
-  const auto t0 = std::chrono::steady_clock::now();
-  p.features = cachedExtract(p.view, options.extractor, cache);
-  p.extract_seconds = secondsSince(t0);
-  return p;
+  return prepare(loadViews(ds, s)[static_cast<size_t>(viewIndex(ds, options.view))], options.extractor, cache);
 }
 
 PairMatches matchPrepared(const PreparedView& home, const PreparedView& current, const FeatureOptions& options) {

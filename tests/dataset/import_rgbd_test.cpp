@@ -212,6 +212,26 @@ TEST(ImportRgbdPoses, NegativeFyIsAnImageWithRowsRunningUpwards) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// A zero fy is no camera: refused from the flag and from camera.yaml, naming the field.
+TEST(ImportRgbdPoses, ZeroFyIsRefused) {
+  test::TempDir tmp;
+  const auto dir = test::writeRgbdPoses(tmp.path() / "frames", 2);
+  auto r = test::runCli({"info", "--quick", dir.string(), "--intrinsics", "14,0,7.5,5.5"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--intrinsics"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("non-zero FY"), std::string::npos) << r.err;
+  test::writeText(dir / "camera.yaml", "intrinsics: {fx: 14, fy: 0, cx: 7.5, cy: 5.5}\ndepth_scale_m: 0.001\n");
+  try {
+    (void)loadDataset(dir);
+    FAIL() << "fy = 0 was accepted";
+  } catch (const DatasetError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("camera.yaml"), std::string::npos) << w;
+    EXPECT_NE(w.find("intrinsics.fy"), std::string::npos) << w;
+    EXPECT_NE(w.find("must not be 0"), std::string::npos) << w;
+  }
+}
+
 TEST(ImportTum, AssociatesByNearestTimestamp) {
   test::TempDir tmp;
   const auto dir = test::writeTum(tmp.path() / "tum", 4);
