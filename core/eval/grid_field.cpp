@@ -54,56 +54,62 @@ std::vector<Pair> pairList(const Dataset& ds, const std::vector<std::string>& ho
   return pairs;
 }
 
-// Each home's view and features, prepared by the first pair that needs it, shared by the
-// others running at the same time and released after its last pair: a field decodes and
-// extracts its home once, and holds at most one prepared view per worker. Waiting is safe:
-// prepareView runs no parallelFor of ours (OpenCV's loops run in OpenCV's own TBB arena), so
-// the preparing worker is never handed a pair of the same home to wait for.
-class PreparedHomes {
+// Pairs are computed in blocks of kTile homes x kTile currents, block after block along a
+// row of kTile homes. Each view a row needs (its homes, their currents) is prepared (decoded,
+// its features read or extracted and packed) by the first pair that needs it, shared by the
+// others running at the same time and released after the row's last pair that uses it: a
+// field of one home prepares every view once, `--home all` on n views prepares each n / kTile
+// + 1 times instead of n, and about kTile homes and two blocks' currents are held at once.
+// Waiting is safe: prepareView runs no parallelFor of ours (OpenCV's loops run in OpenCV's
+// own TBB arena), so the preparing worker is never handed a pair that waits for it.
+constexpr long long kTile = 16;
+
+class PreparedViews {
  public:
   using Entry = std::shared_ptr<const PreparedView>;
+  using Key = std::pair<long long, const Snapshot*>;  // row of homes, snapshot
 
-  PreparedHomes(const Dataset& ds, const FeatureOptions& o, FeatureCache* cache, const std::vector<const Pair*>& todo)
-      : ds_(ds), options_(o), cache_(cache) {
-    for (const Pair* p : todo) ++slots_[p->home].pairs_left;
-  }
+  PreparedViews(const Dataset& ds, const FeatureOptions& o, FeatureCache* cache)
+      : ds_(ds), options_(o), cache_(cache) {}
 
-  Entry get(const Snapshot* home) {
+  void willUse(long long row, const Snapshot* s) { ++slots_[{row, s}].uses_left; }
+
+  Entry get(long long row, const Snapshot* s) {
     std::shared_future<Entry> ready;
     std::promise<Entry> mine;
     bool prepare = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      Slot& s = slots_[home];
-      prepare = !s.ready.valid();
-      if (prepare) s.ready = mine.get_future().share();
-      ready = s.ready;
+      Slot& slot = slots_[{row, s}];
+      prepare = !slot.ready.valid();
+      if (prepare) slot.ready = mine.get_future().share();
+      ready = slot.ready;
     }
     if (!prepare) return ready.get();  // prepared, or being prepared by another worker
     try {
-      mine.set_value(std::make_shared<const PreparedView>(prepareView(ds_, *home, options_, cache_)));
+      mine.set_value(std::make_shared<const PreparedView>(prepareView(ds_, *s, options_, cache_)));
     } catch (...) {
       mine.set_exception(std::current_exception());  // every waiting pair fails the same way
     }
     return ready.get();
   }
 
-  void done(const Snapshot* home) {
+  void done(long long row, const Snapshot* s) {
     std::lock_guard<std::mutex> lock(mutex_);
-    Slot& s = slots_[home];
-    if (--s.pairs_left == 0) s.ready = {};
+    const auto it = slots_.find({row, s});
+    if (--it->second.uses_left == 0) slots_.erase(it);
   }
 
  private:
   struct Slot {
-    int pairs_left = 0;
+    int uses_left = 0;
     std::shared_future<Entry> ready;
   };
   const Dataset& ds_;
   const FeatureOptions& options_;
   FeatureCache* cache_;
   std::mutex mutex_;
-  std::map<const Snapshot*, Slot> slots_;
+  std::map<Key, Slot> slots_;
 };
 
 // The header line of fieldRowsCsv() (the journal stores the rows without it).
@@ -114,8 +120,8 @@ const std::string& csvHeader() {
 
 // One pair: extract and match once, run every method, one row per method.
 std::vector<FieldRow> computePair(const Dataset& ds, const Pair& p, long long index, const GridFieldOptions& o,
-                                  FeatureCache* cache, const PreparedView& home) {
-  const PairComparison compared = comparePair(ds, home, *p.home, *p.current, o.features, cache, o.methods, o.homing);
+                                  const PreparedView& home, const PreparedView& current) {
+  const PairComparison compared = comparePair(ds, home, *p.home, current, *p.current, o.features, o.methods, o.homing);
   const PairMatches& m = compared.pair;
   const std::vector<MethodResult>& results = compared.results;
   const Pose& cur = *p.current->ground_truth;
@@ -257,9 +263,18 @@ std::vector<FieldRow> computeGridField(const Dataset& ds, const std::vector<std:
     rows[s] = readPairRows(it->second, pairs[static_cast<size_t>(mine[s])], mine[s], o, journal_name);
   }
 
-  std::vector<const Pair*> todo_pairs;
-  for (size_t s : todo) todo_pairs.push_back(&pairs[static_cast<size_t>(mine[s])]);
-  PreparedHomes homes_ready(ds, o.features, cache, todo_pairs);
+  // Row and block of each pair, from its home's and current's positions in the dataset.
+  const auto position = [&](const Snapshot* s) { return static_cast<long long>(s - ds.snapshots.data()); };
+  const auto row = [&](size_t s) { return position(pairs[static_cast<size_t>(mine[s])].home) / kTile; };
+  const auto block = [&](size_t s) {
+    return std::make_pair(row(s), position(pairs[static_cast<size_t>(mine[s])].current) / kTile);
+  };
+  std::stable_sort(todo.begin(), todo.end(), [&](size_t a, size_t b) { return block(a) < block(b); });
+  PreparedViews prepared(ds, o.features, cache);
+  for (size_t s : todo) {
+    prepared.willUse(row(s), pairs[static_cast<size_t>(mine[s])].home);
+    prepared.willUse(row(s), pairs[static_cast<size_t>(mine[s])].current);
+  }
   std::mutex progress_mutex;
   size_t finished = mine.size() - todo.size();
   if (!mine.empty()) ctx.report(static_cast<double>(finished) / static_cast<double>(mine.size()), "pairs");
@@ -270,8 +285,11 @@ std::vector<FieldRow> computeGridField(const Dataset& ds, const std::vector<std:
     const Pair& p = pairs[static_cast<size_t>(k)];
     // Every row goes through its CSV text, so that a fresh, a resumed and a merged run hold
     // bit-identical values.
-    const std::string csv = fieldRowsCsv(computePair(ds, p, k, o, cache, *homes_ready.get(p.home)));
-    homes_ready.done(p.home);
+    const long long b = row(s);
+    const std::string csv =
+        fieldRowsCsv(computePair(ds, p, k, o, *prepared.get(b, p.home), *prepared.get(b, p.current)));
+    prepared.done(b, p.home);
+    prepared.done(b, p.current);
     const std::string payload = csv.substr(csvHeader().size());
     rows[s] = readPairRows(payload, p, k, o, "grid field");
     if (journal) journal->record(k, payload);

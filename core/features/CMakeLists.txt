@@ -13,6 +13,7 @@ hominglab_add_library(hl_features
     # matching
     epipolar_ransac.cpp
     matcher.cpp
+    nearest_whole.cpp
     # cache
     feature_blob.cpp
     feature_cache.cpp
@@ -21,3 +22,5 @@ hominglab_add_library(hl_features
     klt_tracker.cpp
   DEPS hl_dataset hl_jobs opencv_core opencv_imgproc opencv_features2d
   PRIVATE_DEPS opencv_flann opencv_video opencv_calib3d SQLite::SQLite3)
+# The matching kernel's loops need -O3's unrolling (at -O2 the portable one runs 7 times slower).
+set_source_files_properties(nearest_whole.cpp PROPERTIES COMPILE_OPTIONS -O3 SKIP_UNITY_BUILD_INCLUSION ON)

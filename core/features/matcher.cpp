@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -136,8 +137,19 @@ int MatchResult::count(MatchStatus s) const {
   return static_cast<int>(std::count_if(matches.begin(), matches.end(), [s](const Match& m) { return m.status == s; }));
 }
 
+PackedDescriptors packForMatching(const FeatureSet& f, const MatchOptions& options) {
+  if (options.matcher != "bf") return std::nullopt;
+  return detail::packWhole(f.descriptors);
+}
+
 MatchResult matchFeatures(const View& home_view, const FeatureSet& home, const View& current_view,
                           const FeatureSet& current, const MatchOptions& options) {
+  return matchFeatures(home_view, home, nullptr, current_view, current, nullptr, options);
+}
+
+MatchResult matchFeatures(const View& home_view, const FeatureSet& home, const PackedDescriptors* home_packed,
+                          const View& current_view, const FeatureSet& current, const PackedDescriptors* current_packed,
+                          const MatchOptions& options) {
   if (const std::string e = options.check(); !e.empty()) throw std::invalid_argument("match options: " + e);
   checkSet(home, "home");
   checkSet(current, "current");
@@ -152,22 +164,48 @@ MatchResult matchFeatures(const View& home_view, const FeatureSet& home, const V
                                 " values but current colour rows have " + std::to_string(current.colour.cols));
   const bool binary = home.binary();
 
+  // Both directions from one pass where the exact kernel applies, else OpenCV's matchers.
+  PackedDescriptors own_home, own_current;
+  if (!home_packed) home_packed = &(own_home = packForMatching(home, options));
+  if (!current_packed) current_packed = &(own_current = packForMatching(current, options));
+  for (const PackedDescriptors* p : {home_packed, current_packed})
+    if (*p && (*p)->rows != (p == home_packed ? home : current).descriptors.rows)
+      throw std::invalid_argument("matchFeatures: packed descriptors do not belong to the feature set given");
+  std::optional<detail::BothWays> both;
+  if (options.matcher == "bf" && *home_packed && *current_packed)
+    both = detail::nearestBothWays(**home_packed, **current_packed);
+
   // Candidates: the nearest current feature of each home feature, with the second for the ratio.
-  const Neighbours forward = nearest(home.descriptors, current.descriptors, 2, binary, options);
-  for (std::size_t h = 0; h < forward.size(); ++h) {
-    if (forward[h].empty()) continue;
+  const auto candidate = [&](int h, int c, float d, float second) {
     Match m;
-    m.home = static_cast<int>(h);
-    m.current = forward[h][0].trainIdx;
-    m.distance = forward[h][0].distance;
-    m.second_distance = forward[h].size() > 1 ? forward[h][1].distance : std::numeric_limits<float>::infinity();
+    m.home = h;
+    m.current = c;
+    m.distance = d;
+    m.second_distance = second;
     if (options.ratio < 1.0 &&
         !(static_cast<double>(m.distance) < options.ratio * static_cast<double>(m.second_distance)))
       m.status = MatchStatus::RatioTest;
     result.matches.push_back(m);
+  };
+  constexpr float kNone = std::numeric_limits<float>::infinity();
+  if (both) {
+    for (std::size_t h = 0; h < both->forward.size(); ++h) {
+      const detail::Nearest2& n = both->forward[h];
+      if (n.first >= 0)
+        candidate(static_cast<int>(h), n.first, n.first_distance, n.second >= 0 ? n.second_distance : kNone);
+    }
+  } else {
+    const Neighbours forward = nearest(home.descriptors, current.descriptors, 2, binary, options);
+    for (std::size_t h = 0; h < forward.size(); ++h)
+      if (!forward[h].empty())
+        candidate(static_cast<int>(h), forward[h][0].trainIdx, forward[h][0].distance,
+                  forward[h].size() > 1 ? forward[h][1].distance : kNone);
   }
 
-  if (options.mutual) {
+  if (options.mutual && both) {
+    for (Match& m : result.matches)
+      if (m.kept() && both->backward[static_cast<std::size_t>(m.current)] != m.home) m.status = MatchStatus::NotMutual;
+  } else if (options.mutual) {
     // Nearest home feature of each current feature that some surviving candidate points to.
     std::vector<int> rows;
     for (const Match& m : result.matches)

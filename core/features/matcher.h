@@ -16,6 +16,10 @@
 // stages' result, and MatchResult::geometric says which. A survivor without a ray in either
 // view cannot be judged and stays kept.
 //
+// Speed: brute force on float descriptors of whole numbers in [0, 255] (SIFT's) takes both
+// directions from one pass of an int16 SIMD kernel (nearest_whole.h) whose distances are
+// BFMatcher's bit for bit; other descriptors go through cv::BFMatcher, forward then backward.
+//
 // Determinism: ties in descriptor distance go to the lower index (for FLANN, among the
 // neighbours its search returns). Brute force is exact and independent of
 // cv::setNumThreads. FLANN (KD-trees for float descriptors, LSH for binary) builds its
@@ -23,12 +27,14 @@
 // different neighbours; the matcher seeds it from `seed` while building each index and
 // restores it afterwards, so FLANN results are repeatable run to run and at any thread
 // count too, though approximate: they can differ from brute force.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dataset/view.h"
 #include "features/epipolar_ransac.h"
 #include "features/feature_set.h"
+#include "features/nearest_whole.h"
 
 namespace hl {
 
@@ -77,5 +83,14 @@ struct MatchResult {
 // descriptor types or widths differ. An empty set gives an empty result.
 MatchResult matchFeatures(const View& home_view, const FeatureSet& home, const View& current_view,
                           const FeatureSet& current, const MatchOptions& options);
+
+// A set's descriptors packed for the exact brute-force kernel (nullopt when it does not apply:
+// FLANN, binary or non-whole descriptors). For a set matched against many, pack it once and
+// pass it; matchFeatures packs what it is not given.
+using PackedDescriptors = std::optional<detail::WholeDescriptors>;
+PackedDescriptors packForMatching(const FeatureSet& f, const MatchOptions& options);
+MatchResult matchFeatures(const View& home_view, const FeatureSet& home, const PackedDescriptors* home_packed,
+                          const View& current_view, const FeatureSet& current, const PackedDescriptors* current_packed,
+                          const MatchOptions& options);
 
 }  // namespace hl

@@ -41,11 +41,10 @@ PairComparison comparePair(const Dataset& ds, const Snapshot& home, const Snapsh
 }
 
 PairComparison comparePair(const Dataset& ds, const PreparedView& home_view, const Snapshot& home,
-                           const Snapshot& current, const FeatureOptions& features, FeatureCache* cache,
+                           const PreparedView& current_view, const Snapshot& current, const FeatureOptions& features,
                            const std::vector<std::string>& methods, const HomingOptions& homing) {
   checkMethods(methods, homing);
-  PairComparison c =
-      withInput(matchPrepared(home_view, prepareView(ds, current, features, cache), features), home, current, ds);
+  PairComparison c = withInput(matchPrepared(home_view, current_view, features), home, current, ds);
   c.results = runMethods(c.input, methods, homing, c.truth);
   return c;
 }

@@ -40,9 +40,9 @@ PairComparison matchPair(const Dataset& ds, const Snapshot& home, const Snapshot
 PairComparison comparePair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
                            const FeatureOptions& features, FeatureCache* cache, const std::vector<std::string>& methods,
                            const HomingOptions& homing);
-// The same with the home's view and features prepared once (prepareView) for many currents.
+// The same with both views and features prepared (prepareView), each once for many pairs.
 PairComparison comparePair(const Dataset& ds, const PreparedView& home_view, const Snapshot& home,
-                           const Snapshot& current, const FeatureOptions& features, FeatureCache* cache,
+                           const PreparedView& current_view, const Snapshot& current, const FeatureOptions& features,
                            const std::vector<std::string>& methods, const HomingOptions& homing);
 
 }  // namespace hl

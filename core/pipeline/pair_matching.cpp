@@ -25,11 +25,12 @@ int viewIndex(const Dataset& ds, const std::string& name) {
 
 namespace {
 
-PreparedView prepare(View view, const ExtractorOptions& extractor, FeatureCache* cache) {
+PreparedView prepare(View view, const FeatureOptions& options, FeatureCache* cache) {
   PreparedView p;
   p.view = std::move(view);
   const auto t0 = std::chrono::steady_clock::now();
-  p.features = cachedExtract(p.view, extractor, cache);
+  p.features = cachedExtract(p.view, options.extractor, cache);
+  p.packed = packForMatching(p.features, options.match);
   p.extract_seconds = secondsSince(t0);
   return p;
 }
@@ -38,8 +39,8 @@ PreparedView prepare(View view, const ExtractorOptions& extractor, FeatureCache*
 
 PairMatches matchViews(View home_view, View current_view, const FeatureOptions& options, FeatureCache* cache) {
   if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
-  const PreparedView home = prepare(std::move(home_view), options.extractor, cache);
-  PairMatches p = matchPrepared(home, prepare(std::move(current_view), options.extractor, cache), options);
+  const PreparedView home = prepare(std::move(home_view), options, cache);
+  PairMatches p = matchPrepared(home, prepare(std::move(current_view), options, cache), options);
   p.extract_seconds += home.extract_seconds;
   return p;
 }
@@ -53,7 +54,7 @@ PairMatches matchSnapshots(const Dataset& ds, const Snapshot& home, const Snapsh
 
 PreparedView prepareView(const Dataset& ds, const Snapshot& s, const FeatureOptions& options, FeatureCache* cache) {
   if (std::string e = options.check(); !e.empty()) throw std::invalid_argument(e);
-  return prepare(loadViews(ds, s)[static_cast<size_t>(viewIndex(ds, options.view))], options.extractor, cache);
+  return prepare(loadViews(ds, s)[static_cast<size_t>(viewIndex(ds, options.view))], options, cache);
 }
 
 PairMatches matchPrepared(const PreparedView& home, const PreparedView& current, const FeatureOptions& options) {
@@ -65,7 +66,8 @@ PairMatches matchPrepared(const PreparedView& home, const PreparedView& current,
   p.current = current.features;
   p.extract_seconds = current.extract_seconds;
   const auto t1 = std::chrono::steady_clock::now();
-  p.result = matchFeatures(p.home_view, p.home, p.current_view, p.current, options.match);
+  p.result =
+      matchFeatures(p.home_view, p.home, &home.packed, p.current_view, p.current, &current.packed, options.match);
   p.correspondences = toCorrespondences(p.home_view, p.home, p.current_view, p.current, p.result);
   p.match_seconds = secondsSince(t1);
   return p;

@@ -47,6 +47,7 @@ PairMatches matchViews(View home_view, View current_view, const FeatureOptions& 
 struct PreparedView {
   View view;
   FeatureSet features;
+  PackedDescriptors packed;  // packForMatching(features, options.match)
   double extract_seconds = 0.0;
 };
 PreparedView prepareView(const Dataset& ds, const Snapshot& s, const FeatureOptions& options, FeatureCache* cache);

@@ -167,6 +167,28 @@ TEST_F(GridFieldTest, LabStereoHomeOffTheGrid) {
   EXPECT_DOUBLE_EQ(*sums[2].return_ratio, 1.0);
 }
 
+// Homes in one row of 16 share their currents' prepared views: two neighbouring homes of the
+// room grid need 170 lookups (every view once) where a view per pair needed 2 + 338; homes in
+// different rows prepare their currents apart (340). The first home's rows are the same both ways.
+TEST_F(GridFieldTest, HomesInOneRowShareTheirCurrentsViews) {
+  GridFieldOptions o;
+  o.methods = {"alv"};
+  o.threads = 2;
+  const auto lookups = [&](const std::vector<std::string>& homes, std::vector<FieldRow>* rows) {
+    const FeatureCache::Stats before = cache_->stats();  // the suite's cache: views extracted once
+    *rows = computeGridField(*room_, homes, o, cache_, nullptr);
+    return cache_->stats().hits + cache_->stats().misses - before.hits - before.misses;
+  };
+  std::vector<FieldRow> together, apart;
+  EXPECT_EQ(lookups({"g_0_0", "g_1_0"}, &together), 170);
+  EXPECT_EQ(lookups({"g_0_0", "g_9_16"}, &apart), 340);
+  ASSERT_EQ(together.size(), 338u);
+  ASSERT_EQ(apart.size(), 338u);
+  together.resize(169);
+  apart.resize(169);
+  EXPECT_EQ(withoutTimes(together), withoutTimes(apart));
+}
+
 TEST_F(GridFieldTest, SameRowsForAnyThreadCount) {
   GridFieldOptions o = roomOptions();
   o.threads = 1;
@@ -176,10 +198,11 @@ TEST_F(GridFieldTest, SameRowsForAnyThreadCount) {
   EXPECT_EQ(withoutTimes(one), withoutTimes(two));
 }
 
-// Each home is decoded and extracted once per field, not once per pair (--no-cache extracted
-// it 169 times): the cache is asked once per home and once per pair's current (18 lookups
-// for 16 pairs, where it was 32), and the rows equal those of fields computed one by one.
-TEST_F(GridFieldTest, TheHomeIsPreparedOncePerField) {
+// Each view is decoded and extracted once per row of 16 homes, not once per pair (--no-cache
+// extracted the home 169 times): on lab-stereo's grid the cache is asked once per snapshot
+// used (10 lookups for 16 pairs, where it was 32), and the rows equal those of fields computed
+// one by one.
+TEST_F(GridFieldTest, EachViewIsPreparedOncePerBlockOfPairs) {
   test::TempDir tmp;
   FeatureCache cache((tmp.path() / "once.sqlite").string());
   GridFieldOptions o;
@@ -189,10 +212,13 @@ TEST_F(GridFieldTest, TheHomeIsPreparedOncePerField) {
   const auto rows = computeGridField(*lab_, homes, o, &cache, nullptr);
   ASSERT_EQ(rows.size(), 32u);
   const FeatureCache::Stats first = cache.stats();
-  EXPECT_EQ(first.hits + first.misses, 2 + 16);
+  std::set<std::string> used;
+  for (const FieldRow& r : rows) used.insert({r.home, r.current});
+  EXPECT_EQ(used.size(), 10u);
+  EXPECT_EQ(first.hits + first.misses, used.size());
   const auto again = computeGridField(*lab_, homes, o, &cache, nullptr);
   EXPECT_EQ(cache.stats().misses, first.misses);
-  EXPECT_EQ(cache.stats().hits, first.hits + 18);
+  EXPECT_EQ(cache.stats().hits, first.hits + used.size());
   EXPECT_EQ(withoutTimes(again), withoutTimes(rows));
   std::vector<FieldRow> one_by_one;
   for (const std::string& h : homes) {

@@ -5,7 +5,7 @@ hominglab_add_test(features_extract_test
 # gtest lists (and runs) suites in the order their files register them, so a split program
 # names its files in the order its suites had in one file.
 hominglab_add_test(features_match_test
-  SOURCES match_test.cpp epipolar_test.cpp match_edge_test.cpp match_fixtures.cpp sim_views.cpp
+  SOURCES match_test.cpp epipolar_test.cpp match_edge_test.cpp nearest_whole_test.cpp match_fixtures.cpp sim_views.cpp
   DEPS hl_pipeline hl_features hl_sim LABELS features)
 hominglab_add_test(features_cache_test
   SOURCES cache_blob_test.cpp cache_test.cpp cache_fixtures.cpp sim_views.cpp
