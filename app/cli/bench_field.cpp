@@ -121,6 +121,7 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
         (void)matchFeatures(views[0], features[0], views[c], features[c], o.features.match);
       });
     });
+    const cv::Mat desc_sample = features[0].descriptors;
     features.clear();
     const double no_cache = seconds([&] { (void)computeGridField(ds, {home}, o, nullptr, nullptr); });
     const auto path =
@@ -143,7 +144,13 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
     row(out, "the script's floor (their sum)", script, script);
     out << "\nstages (ratio to their floor)\n";
     row(out, "extractFeatures per view (" + e.name + ")", extract, sift);
-    row(out, "matchFeatures per pair (" + o.features.match.matcher + ")", match, knn);
+    FeatureSet sample;
+    sample.descriptors = desc_sample;
+    const bool exact_kernel = packForMatching(sample, o.features.match).has_value();
+    row(out,
+        "matchFeatures per pair (" + o.features.match.matcher +
+            (exact_kernel ? std::string(", ") + detail::bestWholeKernel() + " kernel" : std::string()) + ")",
+        match, knn);
     out << "\nwhole field (ratio to the script's floor)\n";
     row(out, "field --no-cache", no_cache, script);
     row(out, "field, empty cache", empty, script);

@@ -58,8 +58,9 @@ std::vector<Pair> pairList(const Dataset& ds, const std::vector<std::string>& ho
 // row of kTile homes. Each view a row needs (its homes, their currents) is prepared (decoded,
 // its features read or extracted and packed) by the first pair that needs it, shared by the
 // others running at the same time and released after the row's last pair that uses it: a
-// field of one home prepares every view once, `--home all` on n views prepares each n / kTile
-// + 1 times instead of n, and about kTile homes and two blocks' currents are held at once.
+// field of one home prepares every view once, `--home all` on n views prepares each once per
+// row, ceil(n / kTile) times instead of n, and holds about kTile homes and the currents of the
+// blocks being worked on.
 // Waiting is safe: prepareView runs no parallelFor of ours (OpenCV's loops run in OpenCV's
 // own TBB arena), so the preparing worker is never handed a pair that waits for it.
 constexpr long long kTile = 16;

@@ -21,10 +21,15 @@ std::string ImpliedTargetOptions::check() const {
 }
 
 Eigen::Vector2d followField(const VectorField& f, const Eigen::Vector2d& start, const ImpliedTargetOptions& o) {
+  return followField(FieldSampler(f), start, o);
+}
+
+Eigen::Vector2d followField(const FieldSampler& sampleField, const Eigen::Vector2d& start,
+                            const ImpliedTargetOptions& o) {
   Eigen::Vector2d p = start, last(0, 0);
   double step = o.step;
   for (int k = 0; k < o.max_steps; ++k) {
-    const auto v = sampleField(f, p);
+    const auto v = sampleField(p);
     if (!v || v->norm() < 1e-9) break;  // left the grid, or a sink
     const Eigen::Vector2d u = v->normalized();
     if (k > 0 && u.dot(last) < 0) {
@@ -32,7 +37,7 @@ Eigen::Vector2d followField(const VectorField& f, const Eigen::Vector2d& start, 
       if (step < o.min_step) break;
     }
     const Eigen::Vector2d next = p + step * u;
-    if (!sampleField(f, next)) break;  // stay on the grid: the end point is the last position inside
+    if (!sampleField(next)) break;  // stay on the grid: the end point is the last position inside
     p = next;
     last = u;
   }
@@ -45,10 +50,11 @@ std::optional<ImpliedTarget> impliedTarget(const VectorField& f, const Eigen::Ve
   ImpliedTarget t;
   std::vector<double> xs, ys;
   int returned = 0;
+  const FieldSampler sampler(f);
   for (int j = 0; j < f.grid.ny; j += o.start_stride)
     for (int i = 0; i < f.grid.nx; i += o.start_stride) {
       if (!f.at(i, j)) continue;
-      const Eigen::Vector2d end = followField(f, f.grid.position({i, j}), o);
+      const Eigen::Vector2d end = followField(sampler, f.grid.position({i, j}), o);
       t.ends.push_back(end);
       xs.push_back(end.x());
       ys.push_back(end.y());

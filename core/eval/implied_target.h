@@ -41,6 +41,7 @@ struct ImpliedTarget {
 
 // The end point of one walk from `start`.
 Eigen::Vector2d followField(const VectorField& f, const Eigen::Vector2d& start, const ImpliedTargetOptions& o);
+Eigen::Vector2d followField(const FieldSampler& f, const Eigen::Vector2d& start, const ImpliedTargetOptions& o);
 
 // Walks from every start_stride-th cell in both directions (cells without a direction are
 // skipped). std::nullopt when no start cell has a direction; throws std::invalid_argument for

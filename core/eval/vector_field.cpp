@@ -58,8 +58,11 @@ std::optional<double> fieldDifference(const VectorField& a, const VectorField& b
   return sum / static_cast<double>(n);
 }
 
-std::optional<Eigen::Vector2d> sampleField(const VectorField& f, const Eigen::Vector2d& p) {
-  const GridLayout& g = f.grid;
+namespace {
+
+// Bilinear blend of the unit vectors of the four cells around p; unit(i, j) is a cell's.
+template <class Unit>
+std::optional<Eigen::Vector2d> blend(const GridLayout& g, const Eigen::Vector2d& p, const Unit& unit) {
   const double fx = (p.x() - g.origin.x()) / g.spacing.x(), fy = (p.y() - g.origin.y()) / g.spacing.y();
   constexpr double kEdge = 1e-9;  // a point on the last row or column is inside
   if (!(fx >= -kEdge && fy >= -kEdge && fx <= g.nx - 1 + kEdge && fy <= g.ny - 1 + kEdge)) return std::nullopt;
@@ -70,12 +73,34 @@ std::optional<Eigen::Vector2d> sampleField(const VectorField& f, const Eigen::Ve
   for (int dj = 0; dj <= 1; ++dj)
     for (int di = 0; di <= 1; ++di) {
       const int i = std::min(i0 + di, g.nx - 1), j = std::min(j0 + dj, g.ny - 1);
-      const auto& d = f.at(i, j);
-      if (!d) continue;
+      const std::optional<Eigen::Vector2d> u = unit(i, j);
+      if (!u) continue;
       const double w = (di ? tx : 1.0 - tx) * (dj ? ty : 1.0 - ty);
-      v += w * Eigen::Vector2d(std::cos(*d), std::sin(*d));
+      v += w * *u;
     }
   return v;
+}
+
+std::optional<Eigen::Vector2d> unitOf(const std::optional<double>& d) {
+  if (!d) return std::nullopt;
+  return Eigen::Vector2d(std::cos(*d), std::sin(*d));
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> sampleField(const VectorField& f, const Eigen::Vector2d& p) {
+  return blend(f.grid, p, [&](int i, int j) { return unitOf(f.at(i, j)); });
+}
+
+FieldSampler::FieldSampler(const VectorField& f) : grid_(f.grid) {
+  units_.reserve(f.cells());
+  for (const std::optional<double>& d : f.direction) units_.push_back(unitOf(d));
+}
+
+std::optional<Eigen::Vector2d> FieldSampler::operator()(const Eigen::Vector2d& p) const {
+  return blend(grid_, p, [&](int i, int j) {
+    return units_[static_cast<size_t>(j) * static_cast<size_t>(grid_.nx) + static_cast<size_t>(i)];
+  });
 }
 
 }  // namespace hl

@@ -49,4 +49,16 @@ std::vector<double> cellDifferences(const VectorField& a, const VectorField& b);
 // outside the grid. The result is not normalised: near a sink it tends to zero.
 std::optional<Eigen::Vector2d> sampleField(const VectorField& f, const Eigen::Vector2d& p);
 
+// sampleField for many points of one field (a walk along it): each cell's unit vector is
+// computed once, the samples are sampleField's bit for bit.
+class FieldSampler {
+ public:
+  explicit FieldSampler(const VectorField& f);
+  std::optional<Eigen::Vector2d> operator()(const Eigen::Vector2d& p) const;
+
+ private:
+  GridLayout grid_;
+  std::vector<std::optional<Eigen::Vector2d>> units_;  // per cell, VectorField's order
+};
+
 }  // namespace hl

@@ -102,7 +102,8 @@ OptionTable<MatchOptions> makeMatchTable() {
   OptionTable<MatchOptions> t;
   OptionTableBuilder<MatchOptions> b(t, "match");
   b.choice("matcher", HL_OPTION(o.matcher), {"bf", "flann"},
-           {.help = "bf: exact brute force; flann: approximate, pays off beyond a few thousand features",
+           {.help = "bf: exact brute force (on SIFT one SIMD pass, faster than flann at every size benchmarked); "
+                    "flann: approximate (KD-trees, LSH for binary)",
             .source = kOurs,
             .flag = "--matcher",
             .label = "Matcher"});

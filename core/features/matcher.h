@@ -39,7 +39,7 @@
 namespace hl {
 
 struct MatchOptions {
-  std::string matcher = "bf";        // "bf" (exact) or "flann" (approximate; pays off beyond a few thousand features)
+  std::string matcher = "bf";        // "bf" (exact) or "flann" (approximate; slower than bf on SIFT, see options.md)
   double ratio = 0.6;                // Lowe's ratio test; 1 disables it
   bool mutual = true;                // keep only matches that are each other's best
   double max_colour_distance = 0.0;  // > 0: drop matches whose colour moments differ more (needs colour)

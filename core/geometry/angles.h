@@ -19,6 +19,11 @@ constexpr double rad2deg(double rad) { return rad * (180.0 / kPi); }
 // Maps any finite angle to (-pi, pi]. Non-finite input is returned unchanged so that
 // callers' validation (not this helper) decides what to do with it.
 inline double wrap(double a) {
+  // What remainder() gives, without its cost, for the common cases: one turn or less away
+  // (a -/+ 2 pi is exact there by Sterbenz's lemma, and -pi maps to pi as below).
+  if (a > -kPi && a <= kPi) return a;
+  if (a > kPi && a <= kTwoPi) return a - kTwoPi;
+  if (a > -kTwoPi && a <= -kPi) return a + kTwoPi;
   if (!std::isfinite(a)) return a;
   double r = std::remainder(a, kTwoPi);  // in [-pi, pi]
   if (r <= -kPi) r += kTwoPi;

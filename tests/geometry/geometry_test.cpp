@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <iomanip>
+#include <random>
+#include <vector>
+
 #include "geometry/angles.h"
 #include "geometry/pose.h"
 #include "geometry/rotation.h"
@@ -19,6 +25,25 @@ TEST(Angles, WrapMapsIntoHalfOpenInterval) {
     EXPECT_LE(w, kPi);
     EXPECT_NEAR(std::cos(w), std::cos(a), 1e-9);
     EXPECT_NEAR(std::sin(w), std::sin(a), 1e-9);
+  }
+}
+
+// wrap()'s shortcuts within a turn of (-pi, pi] give remainder()'s result bit for bit.
+TEST(Angles, WrapsShortcutsAreRemaindersBitForBit) {
+  const auto reference = [](double a) {
+    double r = std::remainder(a, kTwoPi);
+    if (r <= -kPi) r += kTwoPi;
+    return r;
+  };
+  std::vector<double> angles = {kPi, -kPi, kTwoPi, -kTwoPi, 0.0, -0.0, 3 * kPi, -3 * kPi};
+  for (const double edge : {kPi, -kPi, kTwoPi, -kTwoPi})
+    for (const double towards : {-10.0, 10.0}) angles.push_back(std::nextafter(edge, towards));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> any(-4 * kPi, 4 * kPi);
+  for (int i = 0; i < 200000; ++i) angles.push_back(any(rng));
+  for (const double a : angles) {
+    const double w = wrap(a), r = reference(a);
+    ASSERT_EQ(std::memcmp(&w, &r, sizeof w), 0) << std::setprecision(17) << a << ": " << w << " vs " << r;
   }
 }
 
