@@ -45,7 +45,7 @@ TEST(WholeNearest, EqualsBruteForceBitForBitOnBothKernels) {
           const auto ph = detail::packWhole(h), pc = detail::packWhole(c);
           ASSERT_TRUE(ph && pc);
           for (const WholeKernel k : {WholeKernel::Best, WholeKernel::Portable}) {
-            SCOPED_TRACE(testing::Message() << cols << " cols, values <= " << max_value << ", " << home_rows << " x "
+            SCOPED_TRACE(::testing::Message() << cols << " cols, values <= " << max_value << ", " << home_rows << " x "
                                             << current_rows << (k == WholeKernel::Best ? " best" : " portable"));
             const detail::BothWays w = detail::nearestBothWays(*ph, *pc, k);
             ASSERT_EQ(w.forward.size(), static_cast<size_t>(home_rows));
