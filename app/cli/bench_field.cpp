@@ -5,8 +5,11 @@
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 
-#include <unistd.h>
+#include <stdlib.h>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/features2d.hpp>
@@ -121,18 +124,25 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
         (void)matchFeatures(views[0], features[0], views[c], features[c], o.features.match);
       });
     });
-    const cv::Mat desc_sample = features[0].descriptors;
+    const bool exact_kernel = packForMatching(features[0], o.features.match).has_value();
     features.clear();
     const double no_cache = seconds([&] { (void)computeGridField(ds, {home}, o, nullptr, nullptr); });
-    const auto path =
-        std::filesystem::temp_directory_path() / ("hominglab-bench-field-" + std::to_string(::getpid()) + ".sqlite");
+    // The cache lives in a private temporary folder (mkdtemp), removed however the run ends.
+    std::string folder = (std::filesystem::temp_directory_path() / "hominglab-bench-field-XXXXXX").string();
+    if (!::mkdtemp(folder.data())) throw std::runtime_error("cannot create a temporary folder in " + folder);
+    const struct Remove {
+      std::string path;
+      ~Remove() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+      }
+    } remove{folder};
     double empty = 0, warm = 0;
     {
-      FeatureCache cache(path.string());
+      FeatureCache cache((std::filesystem::path(folder) / "features.sqlite").string());
       empty = seconds([&] { (void)computeGridField(ds, {home}, o, &cache, nullptr); });
       warm = seconds([&] { (void)computeGridField(ds, {home}, o, &cache, nullptr); });
     }
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
 
     const double script = decode + sift + knn;
     std::ostream& out = io.out;
@@ -144,9 +154,6 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
     row(out, "the script's floor (their sum)", script, script);
     out << "\nstages (ratio to their floor)\n";
     row(out, "extractFeatures per view (" + e.name + ")", extract, sift);
-    FeatureSet sample;
-    sample.descriptors = desc_sample;
-    const bool exact_kernel = packForMatching(sample, o.features.match).has_value();
     row(out,
         "matchFeatures per pair (" + o.features.match.matcher +
             (exact_kernel ? std::string(", ") + detail::bestWholeKernel() + " kernel" : std::string()) + ")",

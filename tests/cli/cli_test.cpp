@@ -142,7 +142,13 @@ TEST(Cli, BenchFieldTimesEachStageAgainstItsFloor) {
     EXPECT_GT(std::stod(r.out.substr(ratio + 6)), 0.0) << line;
   }
   EXPECT_NE(r.out.find("8 pairs"), std::string::npos) << r.out;
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))  // its cache folder is gone
+    EXPECT_EQ(e.path().filename().string().rfind("hominglab-bench-field-", 0), std::string::npos) << e.path();
   EXPECT_EQ(cli({"bench", "field", "--home", "home"}).code, 2);  // no dataset
+  const auto unknown =
+      cli({"bench", "field", (test::sourceRoot() / "datasets" / "lab-stereo").string(), "--home", "nowhere"});
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("nowhere"), std::string::npos) << unknown.err;
 }
 
 TEST(Cli, SimulateWritesAValidDatasetDeterministically) {
