@@ -12,6 +12,20 @@ namespace hl::test {
 // hominglab_add_test gives it to ctest as SKIP_RETURN_CODE.
 inline constexpr int kSkippedExitCode = 77;
 
+// Under ASan + UBSan programs run 2 to 4 times slower (CMake triples the tests' timeouts for
+// the same reason): a latency bound that holds in a normal build is multiplied by this.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr int kSanitizerSlowdown = 3;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr int kSanitizerSlowdown = 3;
+#else
+inline constexpr int kSanitizerSlowdown = 1;
+#endif
+#else
+inline constexpr int kSanitizerSlowdown = 1;
+#endif
+
 // Project source root (from HOMINGLAB_SOURCE_ROOT, set by ctest).
 std::filesystem::path sourceRoot();
 // ../shared/datasets/<name>. If absent: the test is skipped with a message, or fails when

@@ -180,7 +180,8 @@ TEST_F(WorkbenchFixture, FieldDrawsOneArrowPerCellWithoutStallingTheGuiThread) {
   // Event-loop latency probe: a 10 ms timer whose longest gap is measured while the field runs.
   // The load: the field's default, one worker per core (all of them), so the GUI thread
   // shares the cores with the field; ctest runs this program alone (RUN_SERIAL), so nothing
-  // else competes. Under that load the GUI thread must still answer within 100 ms.
+  // else competes. Under that load the GUI thread must still answer within 100 ms (three times
+  // that under the sanitizers, where every thread runs 2 to 4 times slower).
   QElapsedTimer clock;
   qint64 last = 0, worst = 0;
   QTimer probe;
@@ -198,7 +199,8 @@ TEST_F(WorkbenchFixture, FieldDrawsOneArrowPerCellWithoutStallingTheGuiThread) {
   probe.stop();
   std::printf("[ measured ] GUI thread's longest gap %lld ms while the field ran on all %d cores\n",
               static_cast<long long>(worst), QThread::idealThreadCount());
-  EXPECT_LT(worst, 100) << "the GUI thread stalled for " << worst << " ms";
+  const int bound = 100 * hl::test::kSanitizerSlowdown;
+  EXPECT_LT(worst, bound) << "the GUI thread stalled for " << worst << " ms (bound " << bound << " ms)";
 
   const size_t cells = gridFieldCurrents(ds, "g_4_8").size();
   int with_direction = 0;
