@@ -27,6 +27,9 @@ hominglab_add_library(hl_homing
   DEPS hl_nav hl_geometry hl_dataset Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
 
+# PredSearchEDA's search loop (360 directions x every landmark) needs -O3 to be vectorised.
+set_source_files_properties(predsearch.cpp PROPERTIES COMPILE_OPTIONS -O3 SKIP_UNITY_BUILD_INCLUSION ON)
+
 # Built-in presets (resources/presets/*.yaml) compiled in, so `--preset table-4.1` works
 # from any folder; editing a preset re-runs CMake.
 set(HL_PRESET_FILES ${HOMINGLAB_SOURCE_ROOT}/resources/presets/table-4.1.yaml

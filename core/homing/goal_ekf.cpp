@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <Eigen/Cholesky>
 
@@ -61,7 +62,8 @@ void GoalEkf::refine(const LocalMapEkf& map, const std::vector<std::pair<int, do
   const Eigen::MatrixXd& fP = map.covariance();
   Eigen::Vector3d xi = x0_;
   Eigen::MatrixXd H(m, 3);
-  Eigen::MatrixXd K;
+  Eigen::MatrixXd K, S(m, m);
+  Eigen::LLT<Eigen::MatrixXd> llt(m);                          // S is positive definite: bearing noise > 0
   std::vector<Eigen::RowVector2d> Jf(static_cast<size_t>(m));  // d z_r / d (d, theta) of its feature
   for (int it = 0; it < o_.iterations; ++it) {
     Eigen::VectorXd nu(m);
@@ -73,15 +75,26 @@ void GoalEkf::refine(const LocalMapEkf& map, const std::vector<std::pair<int, do
       // Iterated EKF: innovation relinearised at xi, measured from the prior.
       nu(r) = wrap(b - g.z) - g.d_goal.dot(x0_ - xi);
     }
-    // Map uncertainty enters as measurement noise, Jf P_ff Jf^T, one 2 x 2 block per pair.
-    Eigen::MatrixXd S = H * P0_ * H.transpose();
-    for (Eigen::Index r = 0; r < m; ++r)
-      for (Eigen::Index c = 0; c < m; ++c)
-        S(r, c) += Jf[static_cast<size_t>(r)] *
-                   fP.block<2, 2>(z[static_cast<size_t>(r)].first, z[static_cast<size_t>(c)].first) *
-                   Jf[static_cast<size_t>(c)].transpose();
+    // Map uncertainty enters as measurement noise, Jf P_ff Jf^T, one 2 x 2 block per pair;
+    // only the lower half is formed: the Cholesky factor reads nothing else.
+    const Eigen::MatrixXd HP = H * P0_;
+    S.noalias() = HP * H.transpose();
+    for (Eigen::Index c = 0; c < m; ++c) {
+      const Eigen::Index sc = z[static_cast<size_t>(c)].first;
+      const Eigen::RowVector2d& jc = Jf[static_cast<size_t>(c)];
+      const double* col0 = fP.col(sc).data();
+      const double* col1 = fP.col(sc + 1).data();
+      for (Eigen::Index r = c; r < m; ++r) {
+        const Eigen::Index sr = z[static_cast<size_t>(r)].first;
+        const Eigen::RowVector2d& jr = Jf[static_cast<size_t>(r)];
+        S(r, c) +=
+            jr(0) * (col0[sr] * jc(0) + col1[sr] * jc(1)) + jr(1) * (col0[sr + 1] * jc(0) + col1[sr + 1] * jc(1));
+      }
+    }
     S.diagonal().array() += o_.bearing_sigma * o_.bearing_sigma;
-    K = S.ldlt().solve(H * P0_).transpose();
+    llt.compute(S);
+    if (llt.info() != Eigen::Success) throw std::runtime_error("GoalEkf: innovation covariance not positive definite");
+    K = llt.solve(HP).transpose();
     const Eigen::Vector3d next = x0_ + K * nu;
     const bool converged = (next - xi).norm() < 1e-12;
     xi = next;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -101,7 +102,10 @@ void LocalMapEkf::update(const std::vector<std::pair<int, double>>& bearings) {
   const Eigen::VectorXd x0 = x_;
   Eigen::VectorXd xi = x0;
   // Each row of H has 5 non-zeros: the pose (x, y, psi) and its feature's (d, theta).
-  Eigen::MatrixXd Hp(m, 3), Hf(m, 2), PHt(n, m), S(m, m), K;
+  Eigen::MatrixXd Hp(m, 3), Hf(m, 2), PHt(n, m), S(m, m);
+  // S = H P H^T + R is positive definite (R > 0): a blocked Cholesky factor serves the
+  // iterations' gains (K nu = PHt S^-1 nu, one vector solve) and, at the end, the covariance.
+  Eigen::LLT<Eigen::MatrixXd> llt(m);
   // Iterated EKF (one iteration = the plain EKF): relinearise at the updated estimate.
   for (int it = 0; it < std::max(1, o_.update_iterations); ++it) {
     Eigen::VectorXd nu(m);
@@ -117,21 +121,30 @@ void LocalMapEkf::update(const std::vector<std::pair<int, double>>& bearings) {
     for (Eigen::Index r = 0; r < m; ++r)
       PHt.col(r) = P_.leftCols<3>() * Hp.row(r).transpose() +
                    P_.middleCols<2>(z[static_cast<size_t>(r)].first) * Hf.row(r).transpose();
-    for (Eigen::Index r = 0; r < m; ++r) {
-      const Eigen::Index s = z[static_cast<size_t>(r)].first;
-      S.row(r) = Hp.row(r) * PHt.topRows<3>() + Hf.row(r) * PHt.middleRows<2>(s);
+    // The lower half of S = H (P H^T) + R, column by column: the factor reads nothing else.
+    for (Eigen::Index c = 0; c < m; ++c) {
+      const double* col = PHt.col(c).data();
+      for (Eigen::Index r = c; r < m; ++r) {
+        const Eigen::Index s = z[static_cast<size_t>(r)].first;
+        S(r, c) = Hp(r, 0) * col[0] + Hp(r, 1) * col[1] + Hp(r, 2) * col[2] + Hf(r, 0) * col[s] + Hf(r, 1) * col[s + 1];
+      }
+      S(c, c) += r2;
     }
-    S.diagonal().array() += r2;
-    S = 0.5 * (S + S.transpose()).eval();
-    K = S.ldlt().solve(PHt.transpose()).transpose();
-    xi = x0 + K * nu;
+    llt.compute(S);
+    if (llt.info() != Eigen::Success)
+      throw std::runtime_error("LocalMapEkf: innovation covariance not positive definite");
+    xi = x0 + PHt * llt.solve(nu);
     xi(2) = wrap(xi(2));
     for (Eigen::Index s = kPoseDims + 1; s < n; s += 2) xi(s) = wrap(xi(s));
   }
   x_ = xi;
-  // P - K S K^T; zero-variance rows (the scale distance) have zero gain and stay zero.
-  P_ -= K * S * K.transpose();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  // P - K S K^T = P - W^T W with W = L^-1 (P H^T)^T: one triangular solve and a symmetric
+  // rank-m update of the lower half (half the work of forming K S K^T). Zero-variance rows
+  // (the scale distance) have zero columns in W and stay zero.
+  Eigen::MatrixXd W = PHt.transpose();
+  llt.matrixL().solveInPlace(W);
+  P_.selfadjointView<Eigen::Lower>().rankUpdate(W.transpose(), -1.0);
+  P_.triangularView<Eigen::StrictlyUpper>() = P_.transpose();
 }
 
 bool LocalMapEkf::drop(int id) {

@@ -85,7 +85,7 @@ void BM_GoedemeTrackerStep(benchmark::State& state) {
   }
   state.counters["mapped"] = static_cast<double>(tracker.map().ids().size());
 }
-BENCHMARK(BM_GoedemeTrackerStep)->Arg(25)->Arg(100)->ArgName("n")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GoedemeTrackerStep)->Arg(25)->Arg(100)->Arg(600)->ArgName("n")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
