@@ -6,6 +6,7 @@ hominglab_add_library(hl_homing
     comparison.cpp
     compass_bearings.cpp
     correspondence.cpp
+    dense_update.cpp
     goal_ekf.cpp
     goedeme_ekf.cpp
     goedeme_ransac.cpp
@@ -26,6 +27,20 @@ hominglab_add_library(hl_homing
     synthetic.cpp
   DEPS hl_nav hl_geometry hl_dataset Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
+
+# The AVX2 + FMA build of the EKF's dense update (dense_update.h), x86-64 only: its own
+# object, so that the flags reach this file only and house_isolated_simd can inspect it.
+set_source_files_properties(dense_update.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)  # it sets macros
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  add_library(hl_homing_avx2 OBJECT dense_update_avx2.cpp)
+  target_include_directories(hl_homing_avx2 PRIVATE ${HOMINGLAB_SOURCE_ROOT}/core)
+  target_link_libraries(hl_homing_avx2 PRIVATE Eigen3::Eigen)
+  target_compile_options(hl_homing_avx2 PRIVATE -mavx2 -mfma)
+  set_target_properties(hl_homing_avx2 PROPERTIES UNITY_BUILD OFF)
+  hominglab_warnings(hl_homing_avx2)
+  target_sources(hl_homing PRIVATE $<TARGET_OBJECTS:hl_homing_avx2>)
+  set_source_files_properties(dense_update.cpp PROPERTIES COMPILE_DEFINITIONS HL_HAVE_AVX2_DENSE_UPDATE)
+endif()
 
 # PredSearchEDA's search loop (360 directions x every landmark) needs -O3 to be vectorised.
 set_source_files_properties(predsearch.cpp PROPERTIES COMPILE_OPTIONS -O3 SKIP_UNITY_BUILD_INCLUSION ON)

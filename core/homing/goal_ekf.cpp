@@ -1,10 +1,10 @@
 #include "homing/goal_ekf.h"
 
+#include "homing/dense_update.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include <Eigen/Cholesky>
 
 namespace hl {
 
@@ -63,7 +63,8 @@ void GoalEkf::refine(const LocalMapEkf& map, const std::vector<std::pair<int, do
   Eigen::Vector3d xi = x0_;
   Eigen::MatrixXd H(m, 3);
   Eigen::MatrixXd K, S(m, m);
-  Eigen::LLT<Eigen::MatrixXd> llt(m);                          // S is positive definite: bearing noise > 0
+  const detail::DenseUpdate dense = detail::denseUpdate();  // S is positive definite: bearing noise > 0
+  Eigen::MatrixXd SiHP(m, 3);
   std::vector<Eigen::RowVector2d> Jf(static_cast<size_t>(m));  // d z_r / d (d, theta) of its feature
   for (int it = 0; it < o_.iterations; ++it) {
     Eigen::VectorXd nu(m);
@@ -92,9 +93,10 @@ void GoalEkf::refine(const LocalMapEkf& map, const std::vector<std::pair<int, do
       }
     }
     S.diagonal().array() += o_.bearing_sigma * o_.bearing_sigma;
-    llt.compute(S);
-    if (llt.info() != Eigen::Success) throw std::runtime_error("GoalEkf: innovation covariance not positive definite");
-    K = llt.solve(HP).transpose();
+    if (!dense.factor(S.data(), m)) throw std::runtime_error("GoalEkf: innovation covariance not positive definite");
+    SiHP = HP;
+    dense.solve(S.data(), m, SiHP.data(), 3);
+    K = SiHP.transpose();
     const Eigen::Vector3d next = x0_ + K * nu;
     const bool converged = (next - xi).norm() < 1e-12;
     xi = next;

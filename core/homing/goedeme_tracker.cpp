@@ -85,10 +85,8 @@ void GoedemeTracker::step(const TrackedFrame& frame) {
       lost.push_back(id);
   }
   map_.update(z);
-  for (int id : lost) {
-    map_.drop(id);
-    flags_[static_cast<size_t>(id)].clear(MatchFlag::Used);
-  }
+  map_.drop(lost);
+  for (int id : lost) flags_[static_cast<size_t>(id)].clear(MatchFlag::Used);
   goal_.refine(map_, goal_bearings_);
 }
 

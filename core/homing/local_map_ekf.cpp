@@ -1,12 +1,11 @@
 #include "homing/local_map_ekf.h"
 
+#include "homing/dense_update.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 namespace hl {
 
@@ -103,9 +102,10 @@ void LocalMapEkf::update(const std::vector<std::pair<int, double>>& bearings) {
   Eigen::VectorXd xi = x0;
   // Each row of H has 5 non-zeros: the pose (x, y, psi) and its feature's (d, theta).
   Eigen::MatrixXd Hp(m, 3), Hf(m, 2), PHt(n, m), S(m, m);
-  // S = H P H^T + R is positive definite (R > 0): a blocked Cholesky factor serves the
-  // iterations' gains (K nu = PHt S^-1 nu, one vector solve) and, at the end, the covariance.
-  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  // S = H P H^T + R is positive definite (R > 0): its Cholesky factor serves the iterations'
+  // gains (K nu = PHt S^-1 nu, one vector solve) and, at the end, the covariance.
+  const detail::DenseUpdate dense = detail::denseUpdate();
+  Eigen::VectorXd step(n);
   // Iterated EKF (one iteration = the plain EKF): relinearise at the updated estimate.
   for (int it = 0; it < std::max(1, o_.update_iterations); ++it) {
     Eigen::VectorXd nu(m);
@@ -130,10 +130,10 @@ void LocalMapEkf::update(const std::vector<std::pair<int, double>>& bearings) {
       }
       S(c, c) += r2;
     }
-    llt.compute(S);
-    if (llt.info() != Eigen::Success)
+    if (!dense.factor(S.data(), m))
       throw std::runtime_error("LocalMapEkf: innovation covariance not positive definite");
-    xi = x0 + PHt * llt.solve(nu);
+    dense.gain(S.data(), m, PHt.data(), n, nu.data(), step.data());
+    xi = x0 + step;
     xi(2) = wrap(xi(2));
     for (Eigen::Index s = kPoseDims + 1; s < n; s += 2) xi(s) = wrap(xi(s));
   }
@@ -141,10 +141,34 @@ void LocalMapEkf::update(const std::vector<std::pair<int, double>>& bearings) {
   // P - K S K^T = P - W^T W with W = L^-1 (P H^T)^T: one triangular solve and a symmetric
   // rank-m update of the lower half (half the work of forming K S K^T). Zero-variance rows
   // (the scale distance) have zero columns in W and stay zero.
-  Eigen::MatrixXd W = PHt.transpose();
-  llt.matrixL().solveInPlace(W);
-  P_.selfadjointView<Eigen::Lower>().rankUpdate(W.transpose(), -1.0);
-  P_.triangularView<Eigen::StrictlyUpper>() = P_.transpose();
+  dense.downdate(S.data(), m, PHt.data(), n, P_.data());
+}
+
+int LocalMapEkf::drop(const std::vector<int>& ids) {
+  // Losing the scale feature re-anchors on what is left at that moment: one by one then.
+  if (std::find(ids.begin(), ids.end(), scale_id_) != ids.end()) {
+    int n = 0;
+    for (int id : ids) n += drop(id) ? 1 : 0;
+    return n;
+  }
+  std::vector<Eigen::Index> keep;  // state entries that stay, in order
+  std::vector<int> kept_ids;
+  for (Eigen::Index i = 0; i < kPoseDims; ++i) keep.push_back(i);
+  for (size_t k = 0; k < ids_.size(); ++k) {
+    if (std::find(ids.begin(), ids.end(), ids_[k]) != ids.end()) continue;
+    const Eigen::Index s = kPoseDims + 2 * static_cast<Eigen::Index>(k);
+    keep.push_back(s);
+    keep.push_back(s + 1);
+    kept_ids.push_back(ids_[k]);
+  }
+  const int removed = static_cast<int>(ids_.size() - kept_ids.size());
+  if (removed == 0) return 0;
+  Eigen::VectorXd x = x_(keep);
+  Eigen::MatrixXd P = P_(keep, keep);  // one gather of what stays, where one drop moves it all
+  x_ = std::move(x);
+  P_ = std::move(P);
+  ids_ = std::move(kept_ids);
+  return removed;
 }
 
 bool LocalMapEkf::drop(int id) {

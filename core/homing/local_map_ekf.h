@@ -12,7 +12,7 @@
 //                  /*scale_feature=*/0);
 //   ekf.predict(0.1);                       // dt in s (turn rate 0)
 //   ekf.update({{0, 0.31}, {3, -1.2}});     // (feature id, bearing in the robot frame)
-//   ekf.drop(3);                            // tracking lost feature 3
+//   ekf.drop(3);                            // tracking lost feature 3 (or drop({3, 5}))
 //   Eigen::Vector3d p = ekf.pose();         // x, y, psi
 //
 // Deviation from the printed text: eq. 8 as printed rotates the feature offset by +psi;
@@ -67,6 +67,9 @@ class LocalMapEkf {
   void update(const std::vector<std::pair<int, double>>& bearings);
   // Removes a feature; false if it is not in the map.
   bool drop(int id);
+  // Removes several in one pass over the covariance (the same result as dropping them one by
+  // one in this order); returns how many were in the map.
+  int drop(const std::vector<int>& ids);
 
   const Eigen::VectorXd& state() const { return x_; }
   const Eigen::MatrixXd& covariance() const { return P_; }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <string>
 
+#include "homing/dense_update.h"
 #include "homing/goedeme_tracker.h"
 #include "homing/registry.h"
 #include "homing/synthetic.h"
@@ -76,9 +77,10 @@ void BM_GoedemeTrackerStep(benchmark::State& state) {
   const hl::TrackedFrame frame = hl::makeTrackedFrame(pair, lm, next, 0.1, 0.0, o.view, rng);
   hl::GoedemeTracker tracker;
   tracker.start(pair.input);
+  hl::GoedemeTracker t = tracker;
   for (auto _ : state) {
     state.PauseTiming();
-    hl::GoedemeTracker t = tracker;  // the same cycle every time
+    t = tracker;  // the same cycle every time, into the same storage (no fresh pages timed)
     state.ResumeTiming();
     t.step(frame);
     benchmark::DoNotOptimize(t.current().direction);
@@ -86,6 +88,46 @@ void BM_GoedemeTrackerStep(benchmark::State& state) {
   state.counters["mapped"] = static_cast<double>(tracker.map().ids().size());
 }
 BENCHMARK(BM_GoedemeTrackerStep)->Arg(25)->Arg(100)->Arg(600)->ArgName("n")->Unit(benchmark::kMicrosecond);
+
+// The EKF's dense update at the size of the omni-structure experiment (305 bearings, state
+// 614): factor, gain and covariance downdate, each build (arg 0: Eigen's default, 1: AVX2).
+void BM_EkfDenseUpdate(benchmark::State& state) {
+  const long m = 305, n = 614;
+  hl::SplitMixRng rng(3);
+  Eigen::MatrixXd A(n, n), PHt(n, m);
+  for (long i = 0; i < A.size(); ++i) A.data()[i] = rng.uniform(-1, 1);
+  for (long i = 0; i < PHt.size(); ++i) PHt.data()[i] = rng.uniform(-1, 1);
+  const Eigen::MatrixXd P0 = A * A.transpose() + Eigen::MatrixXd::Identity(n, n) * n;
+  const Eigen::MatrixXd S0 = PHt.transpose() * PHt + Eigen::MatrixXd::Identity(m, m);
+  const Eigen::VectorXd nu = Eigen::VectorXd::Ones(m);
+  const auto u =
+      hl::detail::denseUpdate(state.range(0) ? hl::detail::DenseKernel::Best : hl::detail::DenseKernel::Portable);
+  Eigen::VectorXd out(n);
+  double factor_ms = 0, gain_ms = 0, downdate_ms = 0;
+  Eigen::MatrixXd S, P, W;
+  for (auto _ : state) {
+    state.PauseTiming();
+    S = S0, P = P0, W = PHt;  // downdate overwrites its P H^T; same storage every time
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    u.factor(S.data(), m);
+    const auto t1 = std::chrono::steady_clock::now();
+    u.gain(S.data(), m, PHt.data(), n, nu.data(), out.data());
+    const auto t2 = std::chrono::steady_clock::now();
+    u.downdate(S.data(), m, W.data(), n, P.data());
+    const auto t3 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(P.data());
+    factor_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    gain_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    downdate_ms += std::chrono::duration<double, std::milli>(t3 - t2).count();
+  }
+  const auto iters = static_cast<double>(state.iterations());
+  state.counters["factor_ms"] = factor_ms / iters;
+  state.counters["gain_ms"] = gain_ms / iters;
+  state.counters["downdate_ms"] = downdate_ms / iters;
+  state.SetLabel(u.name);
+}
+BENCHMARK(BM_EkfDenseUpdate)->Arg(0)->Arg(1)->ArgName("best")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

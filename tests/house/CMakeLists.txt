@@ -10,3 +10,8 @@ add_test(NAME house_repository_stands_alone
 # Small files: no C++ file over 450 lines.
 add_test(NAME house_file_sizes
   COMMAND ${CMAKE_COMMAND} -DROOT=${HOMINGLAB_SOURCE_ROOT} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_file_sizes.cmake)
+# The AVX2 build of the EKF's dense update shares no symbol with the default build.
+if(TARGET hl_homing_avx2)
+  add_test(NAME house_isolated_simd
+    COMMAND ${CMAKE_COMMAND} -DOBJECTS=$<TARGET_OBJECTS:hl_homing_avx2> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isolated_simd.cmake)
+endif()
