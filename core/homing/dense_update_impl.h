@@ -1,6 +1,6 @@
 // The body of hl::detail::DenseUpdate's functions, compiled twice (dense_update.cpp and
-// dense_update_avx2.cpp). Included after <Eigen/...> with DENSE_UPDATE_SUFFIX set; no
-// #pragma once: each build includes it once.
+// dense_update_avx2.cpp, which renames Eigen by a macro first). Each includes it once, with
+// DENSE_UPDATE_SUFFIX naming its functions; hence no #pragma once.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
