@@ -2,7 +2,7 @@
 // The dense half of the local map EKF's update (Goedemé et al. 2005; docs/algorithms.md 4.2),
 // on column-major arrays: factor S = L L^T, apply the gain, and downdate P by W^T W with
 // W = L^-1 (P H^T)^T. Two builds of one source: Eigen's default (SSE2) kernels and, chosen
-// at run time where the CPU has them (x86-64 builds), AVX2 + FMA kernels (about 2.2 times the
+// at run time where the CPU has them (x86-64 builds), AVX2 + FMA kernels (2.2 to 2.5 times the
 // speed at a state of 614, BM_EkfDenseUpdate; their rounding differs in the last bits, so
 // results may differ between CPUs with and without AVX2 + FMA, never between runs or thread
 // counts on one machine).

@@ -1,10 +1,10 @@
 #include "homing/goal_ekf.h"
 
-#include "homing/dense_update.h"
-
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "homing/dense_update.h"
 
 namespace hl {
 

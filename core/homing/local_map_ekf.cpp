@@ -1,11 +1,11 @@
 #include "homing/local_map_ekf.h"
 
-#include "homing/dense_update.h"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "homing/dense_update.h"
 
 namespace hl {
 

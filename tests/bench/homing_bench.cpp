@@ -107,7 +107,9 @@ void BM_EkfDenseUpdate(benchmark::State& state) {
   Eigen::MatrixXd S, P, W;
   for (auto _ : state) {
     state.PauseTiming();
-    S = S0, P = P0, W = PHt;  // downdate overwrites its P H^T; same storage every time
+    S = S0;  // into the same storage every time; downdate overwrites its P H^T
+    P = P0;
+    W = PHt;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
     u.factor(S.data(), m);
