@@ -22,12 +22,14 @@ hominglab_add_library(hl_widgets
     options_form.cpp
     options_panel.cpp
     playback_controls.cpp
+    playback_panel.cpp
     results_model.cpp
     results_table.cpp
     sensor_panel.cpp
     snapshot_list.cpp
     snapshot_list_model.cpp
     snapshot_view.cpp
+    step_plots.cpp
     view_export.cpp
     view_panel.cpp
   DEPS hl_dataset hl_geometry hl_features hl_homing hl_nav hl_playback hl_eval Qt6::Widgets Qt6::Svg

@@ -102,7 +102,7 @@ void drawField(QPainter& p, const MapScene& scene, const MapTransform& t) {
 }
 
 void drawSnapshots(QPainter& p, const MapScene& scene, const MapTransform& t) {
-  if (!scene.dataset) return;
+  if (!scene.dataset || !scene.show_dataset) return;
   p.setPen(Qt::NoPen);
   p.setBrush(kMapSnapshotColour);
   for (int k = 0; k < static_cast<int>(scene.dataset->snapshots.size()); ++k) {
@@ -290,7 +290,7 @@ MapTransform MapTransform::refitted(const QRectF& from, const QRectF& to) const 
 
 Eigen::AlignedBox2d mapExtent(const MapScene& scene) {
   Eigen::AlignedBox2d box;
-  if (const Dataset* ds = scene.dataset.get()) {
+  if (const Dataset* ds = scene.show_dataset ? scene.dataset.get() : nullptr) {
     for (const Snapshot& s : ds->snapshots)
       if (s.ground_truth) box.extend(Eigen::Vector2d(s.ground_truth->x, s.ground_truth->y));
     if (ds->grid && ds->grid->nx > 0 && ds->grid->ny > 0) {
@@ -342,8 +342,9 @@ void paintMap(QPainter& p, const MapScene& scene, const QRectF& target, const Ma
   // Vectors are "unit length": 1.6 grid spacings, but never shorter than 36 px.
   const double vector_px = std::max(1.6 * unit * t.scale, 36.0);
 
-  if (scene.dataset && scene.dataset->grid) {
-    const GridLayout& g = *scene.dataset->grid;
+  const Dataset* ds = scene.show_dataset ? scene.dataset.get() : nullptr;
+  if (ds && ds->grid) {
+    const GridLayout& g = *ds->grid;
     const Eigen::Vector2d half = 0.5 * g.spacing.cwiseAbs();
     p.setPen(QPen(kGridFrameColour, 1));
     p.setBrush(Qt::NoBrush);
@@ -356,7 +357,6 @@ void paintMap(QPainter& p, const MapScene& scene, const QRectF& target, const Ma
   drawField(p, scene, t);
   if (scene.run) drawTrack(p, *scene.run, t);
 
-  const Dataset* ds = scene.dataset.get();
   auto pose = [&](int k) -> const Pose* {
     if (!ds || k < 0 || k >= static_cast<int>(ds->snapshots.size())) return nullptr;
     const auto& g = ds->snapshots[static_cast<size_t>(k)].ground_truth;
@@ -397,7 +397,8 @@ int fieldArrowCount(const MapScene& scene) {
 }
 
 bool snapshotDrawn(const MapScene& scene, int index) {
-  if (!scene.dataset || index < 0 || index >= static_cast<int>(scene.dataset->snapshots.size())) return false;
+  if (!scene.dataset || !scene.show_dataset || index < 0 || index >= static_cast<int>(scene.dataset->snapshots.size()))
+    return false;
   if (!scene.dataset->snapshots[static_cast<size_t>(index)].ground_truth) return false;
   const auto k = static_cast<size_t>(index);
   return scene.visible.empty() || k >= scene.visible.size() || scene.visible[k];

@@ -39,6 +39,8 @@ struct MapVector {
 
 struct MapScene {
   std::shared_ptr<const Dataset> dataset;  // snapshot positions (ground truth; snapshots without are not drawn)
+  bool show_dataset = true;                // false: the dataset's layer (grid, snapshots, home, current, vectors)
+                                           // is not drawn, e.g. under a world run, whose frame is not the dataset's
   std::vector<bool> visible;               // per snapshot (a set filter); empty = all; missing entries visible
   int home = -1, current = -1;             // snapshot indices, marked distinctly (home: ring, current: robot)
   std::vector<MapVector> vectors;          // unit-length arrows from the current snapshot's position, with a legend
@@ -77,7 +79,7 @@ void paintMap(QPainter& painter, const MapScene& scene, const QRectF& target);
 void paintMap(QPainter& painter, const MapScene& scene, const QRectF& target, const MapTransform& t);
 
 int fieldArrowCount(const MapScene& scene);            // arrows paintMap draws for the field (rows with a direction)
-bool snapshotDrawn(const MapScene& scene, int index);  // has ground truth and is visible
+bool snapshotDrawn(const MapScene& scene, int index);  // has ground truth, is visible and the dataset is shown
 int drawnSnapshotCount(const MapScene& scene);
 // The drawn snapshot nearest to `screen` within `radius` px, or -1.
 int snapshotAt(const MapScene& scene, const MapTransform& t, const QPointF& screen, double radius = 8.0);

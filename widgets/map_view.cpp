@@ -64,6 +64,13 @@ void MapView::setField(std::vector<FieldRow> rows, const QString& title) {
 
 void MapView::clearField() { setField({}, {}); }
 
+void MapView::setDatasetShown(bool shown) {
+  if (scene_.show_dataset == shown) return;
+  scene_.show_dataset = shown;
+  hovered_ = -1;
+  update();
+}
+
 void MapView::setRun(std::shared_ptr<const PlaybackRun> run, std::vector<MapSegment> map, SonarConfig sonar) {
   scene_.run = std::move(run);
   scene_.run_map = std::move(map);

@@ -34,6 +34,7 @@ class MapView : public QWidget {
 
   void setDataset(std::shared_ptr<const Dataset> dataset);  // clears home, current, vectors, field, run
   void setVisibleSnapshots(std::vector<bool> visible);      // per snapshot; empty = all
+  void setDatasetShown(bool shown);                         // MapScene::show_dataset
   void setHome(int snapshot);                               // -1 = none
   void setCurrent(int snapshot);                            // -1 = none
   void setVectors(std::vector<MapVector> vectors);

@@ -29,6 +29,7 @@
 #include "widgets/map_view.h"
 #include "widgets/options_panel.h"
 #include "widgets/playback_controls.h"
+#include "widgets/playback_panel.h"
 #include "widgets/results_table.h"
 #include "widgets/sensor_panel.h"
 #include "widgets/snapshot_list.h"
@@ -83,9 +84,9 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
       map_(new MapView),
       view3d_(new View3D),
       options_panel_(new OptionsPanel),
-      playback_controls_(new PlaybackControls),
+      playback_(new PlaybackPanel),
       workbench_(new Workbench([this] { return validOptions(); }, cachePath(options_.cache_path), this)),
-      router_(new PanelRouter({dataset_panel_, matches_, results_, map_, view3d_, options_panel_, playback_controls_},
+      router_(new PanelRouter({dataset_panel_, matches_, results_, map_, view3d_, options_panel_, playback_},
                               workbench_, this)),
       cancel_(new QToolButton),
       status_info_(new QLabel),
@@ -129,6 +130,8 @@ MainWindow::~MainWindow() {
 bool MainWindow::isLoading() const { return loads_->running(QStringLiteral("open")); }
 
 SnapshotList* MainWindow::snapshotList() const { return dataset_panel_->list(); }
+
+PlaybackControls* MainWindow::playbackControls() const { return playback_->controls(); }
 
 const QString& MainWindow::flagMethod() const { return router_->flagMethod(); }
 

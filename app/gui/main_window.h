@@ -1,7 +1,7 @@
 #pragma once
 // The workbench window: the correspondence view in the centre; docks for the dataset (list
 // and map, home and current choice), options, the selected snapshot's images and sensors,
-// the map, the 3D view, the results table and the playback controls. Datasets open from
+// the map, the 3D view, the results table and the playback panel. Datasets open from
 // File > Open, File > Open Recent, drag and drop of a folder, or openDataset(). All work runs
 // on worker threads (Workbench, JobRunner); widgets are only touched here, on the GUI thread.
 // Every failure goes to the error sink (a modal dialog unless one is injected) and never
@@ -38,6 +38,7 @@ class DatasetPanel;
 class MapView;
 class OptionsPanel;
 class PlaybackControls;
+class PlaybackPanel;
 class ResultsTable;
 class SensorPanel;
 class SnapshotList;
@@ -89,7 +90,8 @@ class MainWindow : public QMainWindow {
   MapView* mapView() const { return map_; }
   View3D* view3d() const { return view3d_; }
   OptionsPanel* optionsPanel() const { return options_panel_; }
-  PlaybackControls* playbackControls() const { return playback_controls_; }
+  PlaybackPanel* playbackPanel() const { return playback_; }
+  PlaybackControls* playbackControls() const;
   Workbench* workbench() const { return workbench_; }
   // The method whose flags colour the correspondence lines (the results table's selection).
   const QString& flagMethod() const;
@@ -156,7 +158,7 @@ class MainWindow : public QMainWindow {
   MapView* map_;
   View3D* view3d_;
   OptionsPanel* options_panel_;
-  PlaybackControls* playback_controls_;
+  PlaybackPanel* playback_;
   Workbench* workbench_;
   PanelRouter* router_;
   PlaybackOptions last_valid_options_;

@@ -12,7 +12,7 @@
 #include "widgets/dataset_panel.h"
 #include "widgets/map_view.h"
 #include "widgets/options_panel.h"
-#include "widgets/playback_controls.h"
+#include "widgets/playback_panel.h"
 #include "widgets/results_table.h"
 #include "widgets/sensor_panel.h"
 #include "widgets/snapshot_list.h"
@@ -54,7 +54,7 @@ void MainWindow::buildDocks() {
   map->raise();
 
   QDockWidget* results = addDock(results_, tr("Results"), "resultsDock", Qt::BottomDockWidgetArea);
-  QDockWidget* playback = addDock(playback_controls_, tr("Playback"), "playbackDock", Qt::BottomDockWidgetArea);
+  QDockWidget* playback = addDock(playback_, tr("Playback"), "playbackDock", Qt::BottomDockWidgetArea);
   tabifyDockWidget(results, playback);
   results->raise();
   resizeDocks({dataset, map}, {330, 480}, Qt::Horizontal);

@@ -6,7 +6,7 @@
 #include "widgets/dataset_panel.h"
 #include "widgets/map_view.h"
 #include "widgets/options_panel.h"
-#include "widgets/playback_controls.h"
+#include "widgets/playback_panel.h"
 #include "widgets/results_table.h"
 #include "widgets/view3d.h"
 #include "workbench.h"
@@ -44,7 +44,7 @@ void PanelRouter::connectPanels() {
   });
   connect(p_.matches, &CorrespondenceView::matchSelected, p_.view3d, &View3D::selectMatch);
   connect(p_.map, &MapView::snapshotClicked, p_.dataset, &DatasetPanel::pickFromMap);
-  connect(p_.playback, &PlaybackControls::stepChanged, wb, &Workbench::setCursor);
+  connect(p_.playback, &PlaybackPanel::stepChanged, wb, &Workbench::setCursor);
 }
 
 void PanelRouter::connectWorkbench() {
@@ -63,6 +63,7 @@ void PanelRouter::connectWorkbench() {
   connect(wb, &Workbench::fieldStarted, this,
           [this](const QString& m) { emit statusMessage(tr("Computing the %1 field…").arg(m), 0); });
   connect(wb, &Workbench::fieldReady, this, [this](const std::vector<FieldRow>& rows, const QString& title) {
+    showDatasetOnMap();
     p_.map->setField(rows, title);
     emit statusMessage(tr("%1: %2 cells").arg(title).arg(p_.map->fieldArrowCount()), 10000);
   });
@@ -89,15 +90,13 @@ void PanelRouter::clearPanels(const std::shared_ptr<const Dataset>& dataset) {
   p_.map->setDataset(dataset);
   p_.map->clearRun();
   p_.view3d->clear();
-  {
-    const QSignalBlocker block(p_.playback);  // no step to show: nothing to recompute
-    p_.playback->setStepCount(0);
-  }
+  p_.playback->clear();  // emits nothing: there is no step to recompute
   p_.matches->setPair(nullptr);
   if (dataset) p_.matches->showMessage(tr("Choose a home and a current snapshot."));
 }
 
 void PanelRouter::showPair(const PairJob& pair) {
+  if (pair.step < 0) showDatasetOnMap();
   p_.matches->setPair(pair.pair);
   p_.matches->clearFlags();
   if (pair.home >= 0) {
@@ -158,30 +157,38 @@ void PanelRouter::showVectors() {
   p_.map->setVectors(std::move(vectors));
 }
 
-void PanelRouter::showPlayback(const PlaybackJob& job) {
+void PanelRouter::showRunOnMap(const PlaybackJob& job) {
+  p_.map->clearField();
+  p_.map->setVectors({});
+  p_.map->setCurrent(-1);  // the robot at the cursor is the current view
+  // Only a run on the open dataset shares its frame; a world's (or another dataset's) does not.
+  p_.map->setDatasetShown(job.dataset && job.dataset == workbench_->dataset());
   p_.map->setRun(job.run, job.map, job.sonar);
+}
+
+void PanelRouter::showDatasetOnMap() {
+  if (p_.map->scene().show_dataset) return;
+  p_.map->clearRun();  // a run in another frame cannot share the map
+  p_.map->setDatasetShown(true);
+}
+
+void PanelRouter::showPlayback(const PlaybackJob& job) {
+  showRunOnMap(job);
   std::vector<Pose> poses;
   for (const auto& s : job.run->steps) poses.push_back(s.pose);
   p_.view3d->setTrajectory(poses);
-  {
-    const QSignalBlocker block(p_.playback);  // the workbench moves to step 0 itself
-    p_.playback->setStepCount(static_cast<int>(job.run->steps.size()));
-    p_.playback->setStep(0);
-  }
-  p_.playback->setLabel(
-      QString::fromStdString(job.run->method + " in " + job.run->environment + " — " + outcomeText(*job.run)));
+  p_.playback->setRun(job.run, QString::fromStdString(job.run->method + " in " + job.run->environment + " — " +
+                                                      outcomeText(*job.run)));  // the workbench moves to step 0 itself
   emit raiseDocks({"playbackDock", "mapDock"});
 }
 
 void PanelRouter::showCursor(int step) {
+  const PlaybackJob* job = workbench_->playback();
+  if (job && job->run && p_.map->scene().run != job->run) showRunOnMap(*job);  // back from a dataset pair
   p_.map->setCursorStep(step);
-  {
-    const QSignalBlocker block(p_.playback);  // the workbench already shows this step
-    p_.playback->setStep(step);
-  }
-  const PlaybackJob* pb = workbench_->playback();
-  if (pb && pb->run && step >= 0 && step < static_cast<int>(pb->run->steps.size()))
-    p_.view3d->setRobotPose(pb->run->steps[static_cast<size_t>(step)].pose);
+  p_.playback->showStep(step);  // the workbench already shows this step
+  if (job && job->run && step >= 0 && step < static_cast<int>(job->run->steps.size()))
+    p_.view3d->setRobotPose(job->run->steps[static_cast<size_t>(step)].pose);
 }
 
 }  // namespace hl::gui

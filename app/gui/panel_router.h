@@ -21,7 +21,7 @@ class CorrespondenceView;
 class DatasetPanel;
 class MapView;
 class OptionsPanel;
-class PlaybackControls;
+class PlaybackPanel;
 class ResultsTable;
 class View3D;
 }  // namespace hl
@@ -39,7 +39,7 @@ struct Panels {
   MapView* map;
   View3D* view3d;
   OptionsPanel* options;
-  PlaybackControls* playback;
+  PlaybackPanel* playback;
 };
 
 class PanelRouter : public QObject {
@@ -69,6 +69,10 @@ class PanelRouter : public QObject {
   void showResults();
   void showVectors();
   void showPlayback(const PlaybackJob& job);
+  // The map shows either a run (its field and pair vectors cleared, the dataset only when the
+  // run is on it) or the dataset; the last one the user touched.
+  void showRunOnMap(const PlaybackJob& job);
+  void showDatasetOnMap();
   void showCursor(int step);
 
   Panels p_;

@@ -68,19 +68,12 @@
 //   home snapshot itself stops "at-home-view" (the view is the home view; no method can do better).
 //
 // Stop reasons (PlaybackRun::stop_reason; why the run ended, not whether it got home, which
-// is PlaybackRun::reached against ground truth):
-//   stop-rule     the method's own rule said stop (HSV/RHSV: shouldStop() after the last
-//                 motion; metric: distance < hsv.dtol; goedeme-ekf: relative_stop);
-//   step-halved   bearing-only: the halved step fell below min_step (home passed often);
-//   at-home-view  grid database: the nearest snapshot is the home snapshot itself;
-//   max-steps     max_steps views without a stop;
-//   collision     a move touched the scene (with stop_on_collision);
-//   blocked       RHSV: no admissible sonar heading;
-//   left-area     a move left the environment's area;
-//   lost-matches  max_failures failed vectors in a row, the last for too few matches from
-//                 the matcher itself;
-//   method-failed max_failures failed vectors in a row, the last for another reason (a
-//                 degenerate geometry, or matches the method cannot use: no depth, near).
+// is PlaybackRun::reached against ground truth): stop-rule (the method's own rule: HSV/RHSV
+// shouldStop() after the last motion; metric: distance < hsv.dtol; goedeme-ekf:
+// relative_stop), step-halved, at-home-view, max-steps, collision (with stop_on_collision),
+// blocked, left-area, lost-matches, method-failed; each one's meaning is in stopReasons()
+// (playback/run_summary.h; the GUI's playback panel shows it).
+//
 // - The start pose's roll, pitch and height are kept for the whole run (the robot stays on
 //   its terrain); home may be tilted independently (Fang & Lyons 2018 Table 4.2: rolled home image).
 

@@ -53,8 +53,8 @@ endif()
 
 # The workbench end to end through the real main window (panel screenshots in screenshots/).
 hominglab_add_test(gui_workbench_test
-  SOURCES qt_environment.cpp workbench_test.cpp
-  DEPS hl_gui_app hl_widgets hl_dataset hl_features hl_eval hl_homing Qt6::Test
+  SOURCES qt_environment.cpp workbench_test.cpp workbench_state_test.cpp
+  DEPS hl_gui_app hl_widgets hl_dataset hl_features hl_eval hl_homing Qt6::Test nlohmann_json::nlohmann_json
   LABELS gui
   ENV QT_QPA_PLATFORM=offscreen HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots
   TIMEOUT 900)
