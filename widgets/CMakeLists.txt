@@ -15,7 +15,9 @@ hominglab_add_library(hl_widgets
     display_format.cpp
     false_colour.cpp
     image_view.cpp
+    map_legend.cpp
     map_painter.cpp
+    map_symbols.cpp
     map_view.cpp
     match_category.cpp
     option_table_form.cpp
@@ -43,6 +45,7 @@ hominglab_add_library(hl_view3d
   INCLUDE_ROOT ${HOMINGLAB_SOURCE_ROOT}
   SOURCES
     view3d.cpp
+    vtk_gl_area.cpp
     vtk_scene.cpp
   DEPS hl_widgets hl_dataset hl_geometry Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
 set_target_properties(hl_view3d PROPERTIES AUTOMOC ON)

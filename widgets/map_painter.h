@@ -1,8 +1,8 @@
 #pragma once
 // Plain QPainter drawing of a map scene (snapshot positions, home and current, homing
 // vectors, a field quiver, a playback trajectory with the robot, its sonar histogram and
-// travel heading), shared by MapView and the exports: what the widget shows is what a
-// PNG/SVG/PDF export contains. World frame: metres, y up, angles CCW from +x.
+// travel heading) beside its legend (map_legend.h), shared by MapView and the exports: what the
+// widget shows is what a PNG/SVG/PDF export contains. World frame: metres, y up, angles CCW from +x.
 //
 //   hl::MapScene scene;
 //   scene.dataset = dataset;  scene.home = 4;  scene.field = rows;  scene.field_title = "alv";
@@ -27,6 +27,8 @@
 #include "eval/grid_field.h"
 #include "playback/environment.h"
 #include "playback/playback.h"
+#include "widgets/map_legend.h"
+#include "widgets/map_symbols.h"
 
 namespace hl {
 
@@ -50,6 +52,8 @@ struct MapScene {
   std::vector<MapSegment> run_map;         // obstacles/walls under the trajectory (grey)
   SonarConfig sonar;                       // beam directions for the histogram
   int cursor = -1;                         // playback step shown (robot, homing vector, sonar histogram); -1 none
+  // Layers the legend's check boxes show or hide (map_legend.h).
+  bool show_vectors = true, show_field = true, show_run = true;
 };
 
 // World <-> screen: screen = anchor + scale * (x - origin.x, origin.y - y), equal aspect, y up.
@@ -67,30 +71,21 @@ struct MapTransform {
   MapTransform refitted(const QRectF& from, const QRectF& to) const;
 };
 
-// World area of everything in the scene: snapshot positions (all with ground truth, so that
-// a set filter does not move the view), the grid cells +- half a spacing, field positions,
-// the run's path, home, start and map. A 2 m square around the origin when empty.
+// World area of everything in the scene (hidden layers included, so a toggle does not move the view): snapshot
+// positions (all with ground truth, so that a set filter does not move the view), the grid cells +- half a spacing,
+// field positions, the run's path, home, start and map. A 2 m square around the origin when empty.
 Eigen::AlignedBox2d mapExtent(const MapScene& scene);
-// Fits mapExtent() centred in `target` with a margin.
+// Fits mapExtent() centred in mapLayout(scene, target).data with a margin.
 MapTransform mapTransform(const MapScene& scene, const QRectF& target);
 
 // Draws the scene into `target` (background included) with mapTransform, or with `t`.
 void paintMap(QPainter& painter, const MapScene& scene, const QRectF& target);
 void paintMap(QPainter& painter, const MapScene& scene, const QRectF& target, const MapTransform& t);
 
-int fieldArrowCount(const MapScene& scene);            // arrows paintMap draws for the field (rows with a direction)
+int fieldArrowCount(const MapScene& scene);  // arrows paintMap draws for the field (rows with a direction; 0 hidden)
 bool snapshotDrawn(const MapScene& scene, int index);  // has ground truth, is visible and the dataset is shown
 int drawnSnapshotCount(const MapScene& scene);
 // The drawn snapshot nearest to `screen` within `radius` px, or -1.
 int snapshotAt(const MapScene& scene, const MapTransform& t, const QPointF& screen, double radius = 8.0);
-
-// Colours of the scene's elements (tests look for them in renders).
-inline const QColor kMapSnapshotColour{59, 111, 182};
-inline const QColor kMapTrackColour{148, 103, 189};
-inline const QColor kMapCollisionColour{214, 39, 40};
-inline const QColor kMapFailedColour{153, 153, 153};
-inline const QColor kMapCursorColour{23, 190, 207};  // the robot at the playback cursor
-inline const QColor kMapTravelColour{44, 160, 44};   // the chosen travel heading
-QColor mapErrorColour(double error);                 // errorColour() as a QColor
 
 }  // namespace hl

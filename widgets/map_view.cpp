@@ -59,7 +59,18 @@ void MapView::setVectors(std::vector<MapVector> vectors) {
 void MapView::setField(std::vector<FieldRow> rows, const QString& title) {
   scene_.field = std::move(rows);
   scene_.field_title = title;
+  scene_.show_field = true;
   update();
+}
+
+void MapView::setLayerShown(MapLayer layer, bool shown) {
+  bool& flag = layer == MapLayer::Vectors ? scene_.show_vectors
+               : layer == MapLayer::Field ? scene_.show_field
+                                          : scene_.show_run;
+  if (flag == shown) return;
+  flag = shown;
+  update();
+  emit layerToggled(layer, shown);
 }
 
 void MapView::clearField() { setField({}, {}); }
@@ -76,6 +87,7 @@ void MapView::setRun(std::shared_ptr<const PlaybackRun> run, std::vector<MapSegm
   scene_.run_map = std::move(map);
   scene_.sonar = sonar;
   scene_.cursor = -1;
+  scene_.show_run = true;
   update();
 }
 
@@ -157,7 +169,9 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
       return;
     }
   }
-  setHovered(snapshotAt(scene_, transform(), pos, kClickRadius), event->globalPosition().toPoint());
+  // Under the legend nothing of the map is drawn, so nothing there can be hovered.
+  setHovered(layout().data.contains(pos) ? snapshotAt(scene_, transform(), pos, kClickRadius) : -1,
+             event->globalPosition().toPoint());
 }
 
 void MapView::mouseReleaseEvent(QMouseEvent* event) {
@@ -168,7 +182,11 @@ void MapView::mouseReleaseEvent(QMouseEvent* event) {
   dragging_ = false;
   unsetCursor();
   if (dragged) return;
-  const int k = snapshotAt(scene_, transform(), at, kClickRadius);
+  if (const auto layer = mapLegendToggleAt(scene_, layout().legend, at, QFontMetricsF(font()))) {
+    setLayerShown(*layer, !layerShown(*layer));
+    return;
+  }
+  const int k = layout().data.contains(at) ? snapshotAt(scene_, transform(), at, kClickRadius) : -1;
   if (k >= 0) emit snapshotClicked(k, event->modifiers());
 }
 

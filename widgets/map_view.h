@@ -3,7 +3,8 @@
 // vectors at the current snapshot, a field quiver coloured by angular error, and a playback
 // trajectory with the robot at the cursor step, its sonar histogram and travel heading.
 // Drawing is map_painter.h's, so exports match the screen. Mouse: wheel zooms around the
-// pointer, drag pans, double-click fits again; hovering a snapshot shows its id and position.
+// pointer, drag pans, double-click fits again; hovering a snapshot shows its id and position;
+// a click on a layer's check box in the legend shows or hides that layer.
 //
 //   auto* map = new hl::MapView;
 //   map->setDataset(dataset);
@@ -35,8 +36,12 @@ class MapView : public QWidget {
   void setDataset(std::shared_ptr<const Dataset> dataset);  // clears home, current, vectors, field, run
   void setVisibleSnapshots(std::vector<bool> visible);      // per snapshot; empty = all
   void setDatasetShown(bool shown);                         // MapScene::show_dataset
-  void setHome(int snapshot);                               // -1 = none
-  void setCurrent(int snapshot);                            // -1 = none
+  // A layer's check box in the legend (also a click on it); a new field or run is shown.
+  void setLayerShown(MapLayer layer, bool shown);
+  bool layerShown(MapLayer layer) const { return mapLayerShown(scene_, layer); }
+  MapLayout layout() const { return mapLayout(scene_, QRectF(rect())); }
+  void setHome(int snapshot);     // -1 = none
+  void setCurrent(int snapshot);  // -1 = none
   void setVectors(std::vector<MapVector> vectors);
   void setField(std::vector<FieldRow> rows, const QString& title);
   void clearField();
@@ -65,6 +70,7 @@ class MapView : public QWidget {
   // A click near a drawn snapshot position (within 8 px); the app: plain = current, Shift = home.
   void snapshotClicked(int index, Qt::KeyboardModifiers modifiers);
   void snapshotHovered(int index);  // -1 when none
+  void layerToggled(hl::MapLayer layer, bool shown);
 
  protected:
   void paintEvent(QPaintEvent* event) override;

@@ -131,7 +131,8 @@ QVariant ResultsModel::data(const QModelIndex& index, int role) const {
 
 QVariant ResultsModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal) return {};
-  if (role == Qt::DisplayRole) return columnName(section);
+  // The unit on a second line keeps numeric columns about as wide as their numbers.
+  if (role == Qt::DisplayRole) return columnName(section).replace(QStringLiteral(" ("), QStringLiteral("\n("));
   if (role == Qt::TextAlignmentRole)
     return QVariant::fromValue(Qt::AlignVCenter | (numericColumn(section) ? Qt::AlignRight : Qt::AlignLeft));
   return {};

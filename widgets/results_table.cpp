@@ -12,9 +12,12 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QSaveFile>
+#include <QScrollBar>
 #include <QSortFilterProxyModel>
+#include <QSplitter>
 #include <QStringList>
 #include <QTableView>
+#include <QTextBrowser>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -50,6 +53,7 @@ ResultsTable::ResultsTable(QWidget* parent)
       proxy_(new QSortFilterProxyModel(this)),
       message_(new QLabel),
       table_(new QTableView),
+      notes_(new QTextBrowser),
       copy_(new QAction(tr("Copy"), this)),
       export_(new QAction(tr("Export CSV…"), this)) {
   proxy_->setSourceModel(model_);
@@ -93,7 +97,17 @@ ResultsTable::ResultsTable(QWidget* parent)
   layout->setSpacing(2);
   layout->addWidget(toolbar);
   layout->addWidget(message_);
-  layout->addWidget(table_, 1);
+  notes_->setObjectName("notes");
+  notes_->setOpenLinks(false);
+  notes_->setPlaceholderText(tr("Notes: why a method failed, or its caveats, appear here."));
+  table_->setColumnHidden(ResultsModel::Note, true);  // shown whole in the notes pane
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(table_);
+  split->addWidget(notes_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 1);
+  split->setChildrenCollapsible(false);
+  layout->addWidget(split, 1);
 
   connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& cur) {
     if (selecting_ || !cur.isValid()) return;
@@ -105,12 +119,35 @@ void ResultsTable::setResults(std::vector<MethodResult> rows) {
   model_->setResults(std::move(rows));
   showMessage({});
   for (int c = 0; c + 1 < ResultsModel::ColumnCount; ++c) table_->resizeColumnToContents(c);
+  updateNotes();
+}
+
+void ResultsTable::updateNotes() {
+  QString html;
+  for (int r = 0; r < model_->rowCount(); ++r) {
+    const QString note = model_->text(r, ResultsModel::Note);
+    if (note.isEmpty()) continue;
+    html += QStringLiteral("<p style='margin:0 0 4px 0'><b>%1</b> (%2): %3</p>")
+                .arg(model_->text(r, ResultsModel::Method).toHtmlEscaped(),
+                     model_->text(r, ResultsModel::Status).toHtmlEscaped(), note.toHtmlEscaped());
+  }
+  notes_->setHtml(html);
+}
+
+QString ResultsTable::notesText() const { return notes_->toPlainText(); }
+
+int ResultsTable::heightForRows(int rows) const {
+  const int row = table_->verticalHeader()->defaultSectionSize();
+  const int header = table_->horizontalHeader()->sizeHint().height();
+  const int scrollbar = table_->horizontalScrollBar()->sizeHint().height();
+  return rows * row + header + scrollbar + 2 * table_->frameWidth() + layout()->itemAt(0)->sizeHint().height() + 8;
 }
 
 const std::vector<MethodResult>& ResultsTable::results() const { return model_->results(); }
 
 void ResultsTable::clear() {
   model_->setResults({});
+  updateNotes();
   showMessage({});
 }
 

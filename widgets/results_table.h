@@ -1,7 +1,9 @@
 #pragma once
 // The homing methods' results on one pair, one row per method (ResultsModel), sortable by
 // any column's value, with a message line above, Copy (Ctrl+C) and Export CSV… in a
-// toolbar and the context menu. Selecting a row reports its method.
+// toolbar and the context menu. Selecting a row reports its method. Each method's note (why
+// it failed, or a caveat) is listed whole, wrapped, in a pane beside the table, where the
+// table's last column could only show its start.
 //
 //   auto* t = new hl::ResultsTable;
 //   t->setResults(hl::runMethods(input, hl::methodNames(), options, truth));
@@ -17,6 +19,7 @@
 
 class QAction;
 class QLabel;
+class QTextBrowser;
 class QSortFilterProxyModel;
 class QTableView;
 
@@ -40,6 +43,10 @@ class ResultsTable : public QWidget {
   QString message() const;
 
   int rowCount() const;
+  // The notes pane's text: one "method (status): note" line per row with a note, in row order.
+  QString notesText() const;
+  // Height that shows `rows` rows, the header and the toolbar without scrolling.
+  int heightForRows(int rows) const;
   QTableView* table() const { return table_; }
   ResultsModel* model() const { return model_; }
 
@@ -61,11 +68,13 @@ class ResultsTable : public QWidget {
  private:
   void exportWithDialog();
   void showContextMenu(const QPoint& pos);
+  void updateNotes();
 
   ResultsModel* model_;
   QSortFilterProxyModel* proxy_;
   QLabel* message_;
   QTableView* table_;
+  QTextBrowser* notes_;
   QAction* copy_;
   QAction* export_;
   bool selecting_ = false;  // selectMethod in progress: not the user

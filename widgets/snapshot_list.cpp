@@ -1,9 +1,12 @@
 #include "widgets/snapshot_list.h"
 
+#include <algorithm>
+
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLineEdit>
 #include <QRegularExpression>
+#include <QScrollBar>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -63,9 +66,12 @@ void SnapshotList::setDataset(std::shared_ptr<const Dataset> dataset) {
   table_->setColumnHidden(SnapshotListModel::Cell, !any_cell);
   // The last shown column stretches to fill the width; the others fit their contents.
   const int last = any_cell ? SnapshotListModel::Cell : SnapshotListModel::Heading;
+  columns_width_ = 0;
   for (int c = 0; c < SnapshotListModel::ColumnCount; ++c) {
-    if (c != last) table_->resizeColumnToContents(c);
-    table_->horizontalHeader()->setSectionResizeMode(c, c == last ? QHeaderView::Stretch : QHeaderView::Interactive);
+    table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Interactive);
+    table_->resizeColumnToContents(c);
+    if (!table_->isColumnHidden(c)) columns_width_ += table_->columnWidth(c);
+    if (c == last) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Stretch);
   }
   if (current_ != -1) {
     current_ = -1;
@@ -74,6 +80,12 @@ void SnapshotList::setDataset(std::shared_ptr<const Dataset> dataset) {
 }
 
 int SnapshotList::currentSnapshot() const { return current_; }
+
+int SnapshotList::preferredWidth() const {
+  const QMargins m = contentsMargins();
+  return columns_width_ + 2 * table_->frameWidth() + table_->verticalScrollBar()->sizeHint().width() + m.left() +
+         m.right();
+}
 
 bool SnapshotList::selectSnapshot(int index) {
   if (index < 0 || index >= model_->rowCount()) return false;

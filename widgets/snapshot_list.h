@@ -35,6 +35,8 @@ class SnapshotList : public QWidget {
 
   // Index into Dataset::snapshots of the current snapshot, or -1.
   int currentSnapshot() const;
+  // Width that shows every column of the open dataset without clipping or scrolling.
+  int preferredWidth() const;
   // Selects (and scrolls to) a snapshot; clears the filter if it hides it. False if absent.
   bool selectSnapshot(int index);
   bool selectId(const QString& id);
@@ -58,6 +60,7 @@ class SnapshotList : public QWidget {
   QLineEdit* filter_;
   QTableView* table_;
   int current_ = -1;
+  int columns_width_ = 0;  // every shown column fitted to its contents
 };
 
 }  // namespace hl

@@ -1,30 +1,28 @@
 #include "widgets/view3d.h"
 
 #include <QCheckBox>
+#include <QGridLayout>
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QOpenGLWidget>
+#include <QPainter>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QSurfaceFormat>
+#include <QTextDocumentFragment>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 
-#include <vtkCommand.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkGenericRenderWindowInteractor.h>
-#include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 
 #include "dataset/view_cloud.h"
+#include "widgets/vtk_gl_area.h"
 #include "widgets/vtk_scene.h"
 
 namespace hl {
@@ -42,138 +40,6 @@ CloudOptions displayCloudOptions() {
 }
 
 }  // namespace
-
-bool openGLUsable(const QString& platform_name, std::optional<std::pair<int, int>> context_version) {
-  // The offscreen and minimal platforms give QOpenGLWidget no context even where a bare
-  // QOpenGLContext can be made (offscreen over GLX), so they are refused by name.
-  if (platform_name == QLatin1String("offscreen") || platform_name == QLatin1String("minimal")) return false;
-  return context_version && *context_version >= std::make_pair(3, 2);
-}
-
-bool probeOpenGL() {
-  if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) return false;
-  const QString platform = QGuiApplication::platformName();
-  if (!openGLUsable(platform, std::make_pair(99, 0))) return false;  // refused by platform alone
-  QOpenGLContext context;
-  if (!context.create()) return openGLUsable(platform, std::nullopt);
-  QOffscreenSurface surface;
-  surface.setFormat(context.format());
-  surface.create();
-  if (!surface.isValid() || !context.makeCurrent(&surface)) return openGLUsable(platform, std::nullopt);
-  const QSurfaceFormat f = context.format();
-  context.doneCurrent();
-  return openGLUsable(platform, std::make_pair(f.majorVersion(), f.minorVersion()));
-}
-
-// A QOpenGLWidget that lets VTK draw into it: VTK gets Qt's context (it owns none), renders
-// into its own framebuffer and blits the frame into the widget's, which is bound during paintGL.
-class VtkGlArea : public QOpenGLWidget {
- public:
-  VtkGlArea(VtkScene& scene, std::function<void(const QString&)> on_failure, QWidget* parent)
-      : QOpenGLWidget(parent), on_failure_(std::move(on_failure)) {
-    setMinimumSize(160, 120);
-    setFocusPolicy(Qt::StrongFocus);
-    scene.attach(window_);
-    window_->SetOwnContext(false);
-    window_->SetFrameBlitModeToBlitToCurrent();
-    window_->SetReadyForRendering(false);  // only inside paintGL, where the context is current
-    window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, this, &VtkGlArea::onMakeCurrent);
-    window_->AddObserver(vtkCommand::WindowIsCurrentEvent, this, &VtkGlArea::onIsCurrent);
-    interactor_->SetRenderWindow(window_);
-    interactor_->SetInteractorStyle(style_);
-    interactor_->EnableRenderOff();  // VTK asks for renders while interacting; Qt schedules them (update())
-    // Not Initialize(): it would Start() the window outside paintGL. Enabling is all events need.
-    interactor_->Enable();
-  }
-
-  ~VtkGlArea() override {
-    if (initialized_) {
-      makeCurrent();
-      window_->Finalize();  // releases VTK's GL resources while Qt's context still exists
-      doneCurrent();
-    }
-    window_->RemoveAllObservers();
-  }
-
- protected:
-  void initializeGL() override {
-    QOpenGLContext* ctx = context();
-    if (!ctx || !ctx->isValid() || ctx->format().version() < qMakePair(3, 2)) {
-      if (on_failure_) on_failure_(tr("The 3D view needs OpenGL 3.2; this display offers none."));
-      return;
-    }
-    window_->OpenGLInitContext();
-    initialized_ = true;
-  }
-
-  void paintGL() override {
-    if (!initialized_) return;
-    const double dpr = devicePixelRatioF();
-    const int w = static_cast<int>(std::lround(width() * dpr)), h = static_cast<int>(std::lround(height() * dpr));
-    window_->SetSize(w, h);
-    interactor_->SetSize(w, h);
-    window_->SetReadyForRendering(true);
-    window_->Render();
-    window_->SetReadyForRendering(false);
-  }
-
-  void mousePressEvent(QMouseEvent* e) override { forwardButton(e, true); }
-  void mouseReleaseEvent(QMouseEvent* e) override { forwardButton(e, false); }
-  void mouseMoveEvent(QMouseEvent* e) override {
-    setEventPosition(e->position(), e->modifiers());
-    interactor_->InvokeEvent(vtkCommand::MouseMoveEvent);
-    update();
-  }
-  void wheelEvent(QWheelEvent* e) override {
-    setEventPosition(e->position(), e->modifiers());
-    const int dy = e->angleDelta().y();
-    if (dy != 0)
-      interactor_->InvokeEvent(dy > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent);
-    e->accept();
-    update();
-  }
-
- private:
-  void setEventPosition(QPointF pos, Qt::KeyboardModifiers mods) {
-    const double dpr = devicePixelRatioF();
-    interactor_->SetSize(static_cast<int>(std::lround(width() * dpr)), static_cast<int>(std::lround(height() * dpr)));
-    interactor_->SetEventInformationFlipY(static_cast<int>(std::lround(pos.x() * dpr)),
-                                          static_cast<int>(std::lround(pos.y() * dpr)),
-                                          (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0);
-  }
-
-  void forwardButton(QMouseEvent* e, bool press) {
-    setEventPosition(e->position(), e->modifiers());
-    unsigned long event = 0;
-    switch (e->button()) {
-      case Qt::LeftButton: event = press ? vtkCommand::LeftButtonPressEvent : vtkCommand::LeftButtonReleaseEvent; break;
-      case Qt::MiddleButton:
-        event = press ? vtkCommand::MiddleButtonPressEvent : vtkCommand::MiddleButtonReleaseEvent;
-        break;
-      case Qt::RightButton:
-        event = press ? vtkCommand::RightButtonPressEvent : vtkCommand::RightButtonReleaseEvent;
-        break;
-      default: return;
-    }
-    interactor_->InvokeEvent(event);
-    update();
-  }
-
-  void onMakeCurrent(vtkObject*, unsigned long, void*) {
-    // Inside paintGL the context is already current with the widget's framebuffer bound;
-    // makeCurrent() would rebind it under VTK's feet.
-    if (QOpenGLContext::currentContext() != context()) makeCurrent();
-  }
-  void onIsCurrent(vtkObject*, unsigned long, void* call_data) {
-    *static_cast<bool*>(call_data) = context() && QOpenGLContext::currentContext() == context();
-  }
-
-  vtkNew<vtkGenericOpenGLRenderWindow> window_;
-  vtkNew<vtkGenericRenderWindowInteractor> interactor_;
-  vtkNew<vtkInteractorStyleTrackballCamera> style_;
-  std::function<void(const QString&)> on_failure_;
-  bool initialized_ = false;
-};
 
 Eigen::Vector3d View3D::Placement::toWorld(const Eigen::Vector3d& p, bool levelled) const {
   const Eigen::Vector3d q = (levelled && imu) ? levelPoint(p, *imu) : p;
@@ -197,6 +63,8 @@ View3D::View3D(QWidget* parent)
       scene_(std::make_unique<VtkScene>()),
       stack_(new QStackedWidget),
       message_(new QLabel),
+      empty_(new QLabel),
+      legend_(new QLabel),
       levelled_box_(new QCheckBox(tr("Levelled"))),
       point_size_(new QSpinBox) {
   auto* toolbar = new QHBoxLayout;
@@ -224,10 +92,18 @@ View3D::View3D(QWidget* parent)
           stack_->setCurrentWidget(message_);
           if (gl_) gl_->deleteLater();
           gl_ = nullptr;
+          updateEmptyState();
         },
         nullptr);
-    stack_->addWidget(gl_);
-    stack_->setCurrentWidget(gl_);
+    // The empty state lies over the render area (one grid cell), so the frame itself stays
+    // what VTK drew and the area keeps its size.
+    auto* area = new QWidget;
+    auto* cell = new QGridLayout(area);
+    cell->setContentsMargins(0, 0, 0, 0);
+    cell->addWidget(gl_, 0, 0);
+    cell->addWidget(empty_, 0, 0, Qt::AlignCenter);
+    stack_->addWidget(area);
+    stack_->setCurrentWidget(area);
   } else {
     message_->setText(
         tr("3D view unavailable: no OpenGL on the \"%1\" platform (run on a display, e.g. under xvfb-run).")
@@ -240,6 +116,26 @@ View3D::View3D(QWidget* parent)
   layout->setSpacing(0);
   layout->addLayout(toolbar);
   layout->addWidget(stack_, 1);
+  layout->addWidget(legend_);
+
+  empty_->setObjectName("emptyState");
+  empty_->setWordWrap(true);
+  empty_->setAlignment(Qt::AlignCenter);
+  empty_->setMargin(12);
+  empty_->setStyleSheet("color: #dcdcdc; background: transparent;");
+  legend_->setObjectName("legend");
+  legend_->setWordWrap(true);
+  legend_->setContentsMargins(6, 2, 6, 2);
+  auto swatch = [](Rgb c, const char* glyph) {
+    return QString("<span style='color:%1'>%2</span>").arg(QColor(c.r, c.g, c.b).name(), glyph);
+  };
+  legend_->setText(tr("%1 home cloud (image colours) &nbsp; %2 current cloud (tinted orange) &nbsp; %3 match "
+                      "&nbsp; %4 selected match &nbsp; %5 trajectory &nbsp; robot and view frames: %6 x %7 y %8 z")
+                       .arg(swatch({128, 128, 128}, "&#9632;"), swatch(kCurrentTint, "&#9632;"),
+                            swatch(kMatchLineColour, "&#9472;&#9472;"), swatch(kSelectedLineColour, "&#9472;&#9472;"),
+                            swatch(kTrajectoryColour, "&#9472;&#9472;"), swatch(kSceneAxisColours[0], "&#9472;"),
+                            swatch(kSceneAxisColours[1], "&#9472;"), swatch(kSceneAxisColours[2], "&#9472;")));
+  updateEmptyState();
 
   connect(levelled_box_, &QCheckBox::toggled, this, &View3D::setLevelled);
   connect(reset, &QPushButton::clicked, this, &View3D::resetCamera);
@@ -254,6 +150,7 @@ void View3D::setPair(const View& home, const Snapshot& home_snapshot, const View
                      const Snapshot& current_snapshot) {
   home_ = home;
   current_ = current;
+  pair_ids_ = QString::fromStdString(home_snapshot.id + " and " + current_snapshot.id);
   const bool truth = home_snapshot.ground_truth && current_snapshot.ground_truth;
   auto planar = [truth](const Snapshot& s) {
     Pose p;
@@ -284,6 +181,7 @@ void View3D::setPair(const View& home, const Snapshot& home_snapshot, const View
   rebuildClouds();
   rebuildLines();
   scene_->resetCamera();
+  updateEmptyState();
   render();
 }
 
@@ -334,12 +232,16 @@ void View3D::selectMatch(int index) {
 }
 
 void View3D::setTrajectory(std::vector<Pose> poses) {
+  has_path_ = !poses.empty();
   scene_->setTrajectory(poses);
+  updateEmptyState();
   render();
 }
 
 void View3D::setRobotPose(std::optional<Pose> pose) {
+  has_robot_ = pose.has_value();
   scene_->setRobotPose(pose);
+  updateEmptyState();
   render();
 }
 
@@ -367,8 +269,11 @@ void View3D::clear() {
   matches_.clear();
   line_of_match_.clear();
   selected_ = -1;
+  pair_ids_.clear();
+  has_path_ = has_robot_ = false;
   scene_->clear();
   scene_->resetCamera();
+  updateEmptyState();
   render();
 }
 
@@ -385,6 +290,39 @@ QImage View3D::grabImage() {
 int View3D::pointCount() const { return scene_->pointCount(); }
 int View3D::lineCount() const { return scene_->lineCount(); }
 QString View3D::messageText() const { return gl_ ? QString() : message_->text(); }
+
+QString View3D::emptyText() const { return gl_ && empty_->isVisibleTo(this) ? empty_->text() : QString(); }
+
+QString View3D::legendText() const { return QTextDocumentFragment::fromHtml(legend_->text()).toPlainText(); }
+
+void View3D::updateEmptyState() {
+  const bool nothing = pointCount() == 0 && !has_path_ && !has_robot_;
+  if (pair_ids_.isEmpty())
+    empty_->setText(
+        tr("Nothing to show in 3D yet: choose a home and a current snapshot with depth, or run a playback."));
+  else
+    empty_->setText(tr("No depth in %1: their views carry no depth or 3D points, so there is nothing to place "
+                       "in 3D. The matches are in the centre view.")
+                        .arg(pair_ids_));
+  empty_->setVisible(nothing);
+  legend_->setVisible(!nothing && gl_ != nullptr);
+}
+
+QImage View3D::exportImage() {
+  const QImage frame = grabImage();
+  if (frame.isNull()) return {};
+  const qreal dpr = frame.devicePixelRatio();
+  const QSize legend = legend_->isVisible() ? legend_->size() * dpr : QSize();
+  QImage out(frame.width(), frame.height() + legend.height(), QImage::Format_RGB32);
+  out.fill(palette().color(QPalette::Window));
+  QPainter p(&out);
+  p.drawImage(0, 0, frame);
+  if (!legend.isEmpty()) {
+    p.scale(dpr, dpr);
+    legend_->render(&p, QPoint(0, static_cast<int>(frame.height() / dpr)), QRegion(), QWidget::DrawChildren);
+  }
+  return out;
+}
 
 void View3D::render() {
   if (gl_) gl_->update();

@@ -4,7 +4,8 @@
 // into a Qt6 QOpenGLWidget hosted here directly (docs/architecture.md "VTK inside Qt6": Debian's
 // VTK Qt module is Qt5-only). Mouse: left orbits, middle (or shift+left) pans, right and the
 // wheel zoom. Where OpenGL is unavailable (QT_QPA_PLATFORM=offscreen) it shows a message
-// instead and keeps accepting data.
+// instead and keeps accepting data. A legend row under the render area names the clouds and
+// lines; with nothing to draw (no pair yet, or a pair without depth) the area says so.
 //
 //   int main(int argc, char** argv) {
 //     hl::View3D::setDefaultSurfaceFormat();   // before the QApplication
@@ -74,7 +75,11 @@ class View3D : public QWidget {
   int pointSize() const;
   void clear();
   void resetCamera();
-  QImage grabImage();  // the rendered frame (null image without OpenGL)
+  QImage grabImage();    // the rendered frame (null image without OpenGL)
+  QImage exportImage();  // the frame with the legend under it, as File > Export writes it
+  // Why the render area is empty ("" while it shows something, or without OpenGL).
+  QString emptyText() const;
+  QString legendText() const;  // the legend's words (no markup)
 
   int pointCount() const;       // points currently in the scene (tests)
   int lineCount() const;        // match lines in the scene
@@ -91,10 +96,15 @@ class View3D : public QWidget {
   void rebuildClouds();
   void rebuildLines();
   void render();
+  void updateEmptyState();
 
   std::unique_ptr<VtkScene> scene_;
   QStackedWidget* stack_;
   QLabel* message_;
+  QLabel* empty_;     // over the render area when it has nothing to draw
+  QLabel* legend_;    // under it
+  QString pair_ids_;  // "home and g_0_0": which pair has no depth
+  bool has_path_ = false, has_robot_ = false;
   VtkGlArea* gl_ = nullptr;
   QCheckBox* levelled_box_;
   QSpinBox* point_size_;

@@ -32,10 +32,6 @@ CloudPoint tinted(CloudPoint p, Rgb tint, double weight) {
 
 namespace {
 
-constexpr Rgb kAxisColours[3] = {{230, 60, 60}, {60, 200, 60}, {70, 120, 255}};
-constexpr Rgb kLineColour{90, 220, 120};
-constexpr Rgb kSelectedColour{255, 235, 40};
-constexpr Rgb kTrajectoryColour{200, 200, 210};
 constexpr double kTrajectoryFrame = 0.12, kPairFrame = 0.3, kRobotFrame = 0.5;  // m, axis lengths
 
 // One actor drawing one vtkPolyData whose colours come from its scalars, as given.
@@ -108,7 +104,7 @@ class SegmentBuilder {
   // The three axes of a robot frame at `pose`, each `length` long.
   void addFrame(const Pose& pose, double length) {
     const Eigen::Matrix3d r = pose.rotation();
-    for (int k = 0; k < 3; ++k) add(pose.translation(), pose.translation() + length * r.col(k), kAxisColours[k]);
+    for (int k = 0; k < 3; ++k) add(pose.translation(), pose.translation() + length * r.col(k), kSceneAxisColours[k]);
   }
   vtkSmartPointer<vtkPolyData> build() {
     auto colours = colourArray(static_cast<vtkIdType>(colours_.size()));
@@ -184,9 +180,9 @@ void VtkScene::setSelectedLine(int index) {
   SegmentBuilder plain, selected;
   for (size_t i = 0; i < lines_.size(); ++i) {
     if (static_cast<int>(i) == index) {
-      selected.add(lines_[i].a, lines_[i].b, kSelectedColour);
+      selected.add(lines_[i].a, lines_[i].b, kSelectedLineColour);
     } else {
-      plain.add(lines_[i].a, lines_[i].b, kLineColour);
+      plain.add(lines_[i].a, lines_[i].b, kMatchLineColour);
     }
   }
   layers_->lines.set(plain.build());

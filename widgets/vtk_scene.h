@@ -37,6 +37,11 @@ struct Rgb {
 inline constexpr Rgb kSceneBackground{41, 41, 46};
 // The current view's cloud is mixed with this colour so the two clouds can be told apart.
 inline constexpr Rgb kCurrentTint{255, 140, 0};
+// Colours of the lines (the 3D view's legend shows the same ones).
+inline constexpr Rgb kSceneAxisColours[3] = {{230, 60, 60}, {60, 200, 60}, {70, 120, 255}};  // x, y, z
+inline constexpr Rgb kMatchLineColour{90, 220, 120};
+inline constexpr Rgb kSelectedLineColour{255, 235, 40};
+inline constexpr Rgb kTrajectoryColour{200, 200, 210};
 
 // `p` with its colour mixed towards `tint`: weight 0 keeps the image colour, 1 gives the tint.
 CloudPoint tinted(CloudPoint p, Rgb tint, double weight);

@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -205,6 +207,10 @@ void MainWindow::datasetLoaded(std::shared_ptr<const Dataset> dataset, const QSt
   if (!select_id.isEmpty() && !list->selectId(select_id))
     reportError(tr("Unknown snapshot"), tr("%1: no snapshot with id '%2'").arg(dataset_path_, select_id));
   if (list->currentSnapshot() < 0) list->selectSnapshot(0);
+  // Widen the dataset dock to show every column (never past a third of the window).
+  if (auto* dock = qobject_cast<QDockWidget*>(dataset_panel_->parentWidget());
+      dock && !dock->isFloating() && dock->width() < list->preferredWidth() + 12)
+    resizeDocks({dock}, {std::min(list->preferredWidth() + 12, width() / 3)}, Qt::Horizontal);
   list->table()->setFocus();  // arrow keys step through the snapshots
   router_->chooseDefaultPair(*dataset_);
 }

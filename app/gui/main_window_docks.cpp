@@ -1,4 +1,6 @@
 // MainWindow: the docks, and the status bar's view of the background jobs.
+#include <algorithm>
+
 #include <QDockWidget>
 #include <QLabel>
 #include <QProgressBar>
@@ -6,6 +8,7 @@
 #include <QStatusBar>
 #include <QToolButton>
 
+#include "homing/registry.h"
 #include "main_window.h"
 #include "panel_router.h"
 #include "widgets/correspondence_view.h"
@@ -58,7 +61,9 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(results, playback);
   results->raise();
   resizeDocks({dataset, map}, {330, 480}, Qt::Horizontal);
-  resizeDocks({results}, {230}, Qt::Vertical);
+  // Every method's row without scrolling (plus the dock's title and tab bars), up to 360 px.
+  const int rows = static_cast<int>(methodNames().size());
+  resizeDocks({results}, {std::min(results_->heightForRows(rows) + 3 * fontMetrics().height(), 360)}, Qt::Vertical);
 }
 
 void MainWindow::connectJobs() {

@@ -176,7 +176,7 @@ bool MainWindow::exportMap(const QString& path) {
 }
 
 bool MainWindow::export3d(const QString& path) {
-  const QImage image = view3d_->grabImage();
+  const QImage image = view3d_->exportImage();  // the frame and its legend
   if (image.isNull()) {
     reportError(tr("Cannot export"), tr("%1: the 3D view has nothing rendered (no OpenGL?)").arg(path));
     return false;

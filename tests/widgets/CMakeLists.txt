@@ -24,7 +24,7 @@ hominglab_add_test(widgets_matches_test
 
 # The map view: positions, vectors, fields, trajectories, exports.
 hominglab_add_test(widgets_map_test
-  SOURCES qt_environment.cpp sample_dataset.cpp map_view_test.cpp
+  SOURCES qt_environment.cpp sample_dataset.cpp map_view_test.cpp map_legend_test.cpp
   DEPS hl_widgets hl_dataset hl_eval hl_playback Qt6::Test
   LABELS gui
   ENV QT_QPA_PLATFORM=offscreen)

@@ -235,7 +235,8 @@ bool tintedAlongRay(const QImage& image, QPointF c, double angle) {
 
 TEST_F(MapViewTest, CursorFollowsTheRunSteps) {
   MapView view;
-  view.resize(800, 600);
+  view.resize(1020, 600);  // the map 800 px wide beside the legend: steps far enough apart that one's
+                           // travel arrow and histogram do not meet the next one's dot or cross
   const auto run = sampleRun();
   view.setRun(run, {MapSegment{{-0.5, -0.5}, {2.5, -0.5}}, MapSegment{{2.5, -0.5}, {2.5, 1.5}}},
               SonarConfig::pioneer3at());

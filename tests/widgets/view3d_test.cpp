@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLWidget>
 #include <QProcess>
@@ -262,6 +263,45 @@ TEST_F(View3DTest, DraggingOrbitsAndResetViewRestores) {
 }
 
 // Runs in a child process on the offscreen platform (started by the test below).
+TEST_F(View3DTest, LegendNamesWhatIsDrawnAndGoesIntoTheExport) {
+  const LabStereo& l = lab();
+  view_.setPair(l.home_view, l.home, l.current_view, l.current);
+  QCoreApplication::processEvents();
+  for (const char* words : {"home cloud", "current cloud", "match", "selected match", "trajectory", "x", "y", "z"})
+    EXPECT_TRUE(view_.legendText().contains(words)) << words << " in " << view_.legendText().toStdString();
+  const QLabel* legend = view_.findChild<QLabel*>("legend");
+  ASSERT_NE(legend, nullptr);
+  EXPECT_TRUE(legend->isVisible());
+  // Under the render area, not over it.
+  const QWidget* area = view_.findChild<QOpenGLWidget*>();
+  EXPECT_GE(legend->mapTo(&view_, QPoint(0, 0)).y(), area->mapTo(&view_, QPoint(0, area->height())).y());
+  const QImage frame = grab(), exported = view_.exportImage();
+  EXPECT_EQ(exported.width(), frame.width());
+  EXPECT_EQ(exported.height(), frame.height() + legend->height() * view_.devicePixelRatio());
+  EXPECT_EQ(exported.copy(0, 0, frame.width(), frame.height()).convertToFormat(QImage::Format_RGB32), frame);
+}
+
+TEST_F(View3DTest, AnEmptySceneSaysWhy) {
+  EXPECT_TRUE(view_.emptyText().startsWith("Nothing to show in 3D yet")) << view_.emptyText().toStdString();
+  const LabStereo& l = lab();
+  View home = l.home_view, current = l.current_view;
+  home.depth.release();
+  current.depth.release();
+  view_.setPair(home, l.home, current, l.current);
+  EXPECT_EQ(view_.pointCount(), 0);
+  EXPECT_TRUE(view_.emptyText().contains("No depth in home and g_2_1")) << view_.emptyText().toStdString();
+  EXPECT_FALSE(view_.findChild<QLabel*>("legend")->isVisibleTo(&view_));
+  // The message lies over the frame, not in it: the frame holds only the two views' axes (839 px here).
+  EXPECT_LT(foregroundPixels(grab()), 2000);
+  view_.setPair(l.home_view, l.home, l.current_view, l.current);
+  EXPECT_EQ(view_.emptyText(), "");
+  // A trajectory alone is something to show.
+  view_.clear();
+  EXPECT_FALSE(view_.emptyText().isEmpty());
+  view_.setTrajectory({Pose{}, Pose{.x = 1.0}});
+  EXPECT_EQ(view_.emptyText(), "");
+}
+
 TEST(View3DOffscreen, ShowsAMessageInsteadOfRendering) {
   if (!isChild()) {
     QProcess child;
