@@ -143,9 +143,11 @@ CorrespondenceView::CorrespondenceView(QWidget* parent)
   view_->viewport()->installEventFilter(this);
   view_->setMinimumSize(64, 48);
 
+  // The title on its own line and allowed to shrink, so the view never forces the window wider
+  // than the category buttons (a 1280-pixel window beside the docks).
+  method_label_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   auto* legend = new QHBoxLayout;
   legend->setContentsMargins(0, 0, 0, 0);
-  legend->addWidget(method_label_);
   for (int i = 0; i < kMatchCategoryCount; ++i) {
     const MatchCategory c = categoryAt(i);
     auto* b = new QToolButton;
@@ -168,6 +170,7 @@ CorrespondenceView::CorrespondenceView(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
+  layout->addWidget(method_label_);
   layout->addLayout(legend);
   layout->addWidget(view_, 1);
   layout->addWidget(hover_label_);

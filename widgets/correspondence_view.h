@@ -25,8 +25,8 @@
 #include <QString>
 #include <QWidget>
 
-#include "pipeline/pair_matching.h"
 #include "homing/homing_vector.h"
+#include "pipeline/pair_matching.h"
 #include "widgets/match_category.h"
 
 class QGraphicsPathItem;

@@ -74,6 +74,7 @@ OptionsForm::OptionsForm(std::vector<FormField> fields, std::function<std::strin
   auto* outer = new QVBoxLayout(this);
   auto* form = form_ = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a long label goes above its editor in a narrow dock
   outer->addLayout(form);
   for (size_t i = 0; i < fields_.size(); ++i) {
     QWidget* e = makeEditor(i);

@@ -9,7 +9,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
-#include <QToolBox>
+#include <QStackedWidget>
 #include <QVBoxLayout>
 
 #include "features/feature_option_tables.h"
@@ -38,13 +38,29 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   apply->setObjectName("apply_preset");
   auto* reset = new QPushButton(tr("Reset to defaults"), this);
   reset->setObjectName("reset");
+  // Two rows, so the dock fits beside the dataset list at 1280 px.
   top->addWidget(new QLabel(tr("Preset"), this));
   top->addWidget(preset_, 1);
-  top->addWidget(apply);
-  top->addWidget(reset);
+  auto* buttons = new QHBoxLayout;
+  buttons->addStretch(1);
+  buttons->addWidget(apply);
+  buttons->addWidget(reset);
   layout->addLayout(top);
-  toolbox_ = new QToolBox(this);
-  layout->addWidget(toolbox_, 1);
+  layout->addLayout(buttons);
+  // One section at a time over the dock's whole height (a toolbox of twelve headers left a
+  // few rows for the open one in an 800-pixel window).
+  auto* choose = new QHBoxLayout;
+  section_ = new QComboBox(this);
+  section_->setObjectName("section");
+  // Long section names must not widen the dock: the box shows their start, the list them whole.
+  section_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  section_->setMinimumContentsLength(16);
+  choose->addWidget(new QLabel(tr("Section"), this));
+  choose->addWidget(section_, 1);
+  layout->addLayout(choose);
+  pages_ = new QStackedWidget(this);
+  layout->addWidget(pages_, 1);
+  connect(section_, &QComboBox::currentIndexChanged, pages_, &QStackedWidget::setCurrentIndex);
   status_ = new QLabel(this);
   status_->setObjectName("validation");
   status_->setWordWrap(true);
@@ -62,11 +78,12 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void OptionsPanel::addSection(const QString& title, Group group, OptionsForm* form) {
-  auto* scroll = new QScrollArea(toolbox_);
+  auto* scroll = new QScrollArea(pages_);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(form);
-  toolbox_->addItem(scroll, title);
+  pages_->addWidget(scroll);
+  section_->addItem(title);
   forms_.push_back(form);
   groups_.push_back(group);
   titles_.push_back(title);
@@ -103,6 +120,10 @@ void OptionsPanel::buildHomingSections() {
     addSection(title, Group::Homing, new OptionsForm(std::move(fields), b.check()));
   }
 }
+
+void OptionsPanel::showSection(int index) { section_->setCurrentIndex(index); }
+
+int OptionsPanel::currentSection() const { return section_->currentIndex(); }
 
 void OptionsPanel::setOptions(const PlaybackOptions& options) {
   value_ = options;
@@ -199,8 +220,8 @@ std::string OptionsPanel::fingerprint(Group g) const {
 void OptionsPanel::changed() {
   for (size_t i = 0; i < forms_.size(); ++i) {
     const QString e = forms_[i]->error();
-    toolbox_->setItemText(static_cast<int>(i), e.isEmpty() ? titles_[i] : titles_[i] + QStringLiteral("  ⚠"));
-    toolbox_->setItemToolTip(static_cast<int>(i), e);
+    section_->setItemText(static_cast<int>(i), e.isEmpty() ? titles_[i] : titles_[i] + QStringLiteral("  ⚠"));
+    section_->setItemData(static_cast<int>(i), e, Qt::ToolTipRole);
   }
   const QString error = validationError();
   status_->setText(error);

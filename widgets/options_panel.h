@@ -23,13 +23,13 @@
 #include <QString>
 #include <QWidget>
 
-#include "pipeline/pair_matching.h"
 #include "homing/homing_options.h"
+#include "pipeline/pair_matching.h"
 #include "playback/playback.h"
 
 class QComboBox;
 class QLabel;
-class QToolBox;
+class QStackedWidget;
 
 namespace hl {
 
@@ -59,7 +59,10 @@ class OptionsPanel : public QWidget {
   // "" when every section's check() passes, else "<section>: <message>" of the first failing one.
   QString validationError() const;
 
-  // The forms, in toolbox order (Extractor, Matcher, Playback, then the homing sections).
+  // The forms, in section order (Extractor, Matcher, Playback, then the homing sections).
+  // showSection() brings one to the front (the Section box does the same).
+  void showSection(int index);
+  int currentSection() const;
   const std::vector<OptionsForm*>& forms() const { return forms_; }
 
  signals:
@@ -84,7 +87,8 @@ class OptionsPanel : public QWidget {
   std::vector<QString> titles_;
   std::string emitted_[3];  // fingerprints last announced, per Group
   QComboBox* preset_;
-  QToolBox* toolbox_;
+  QComboBox* section_;  // which section's form shows
+  QStackedWidget* pages_;
   QLabel* status_;
 };
 

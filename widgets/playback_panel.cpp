@@ -35,7 +35,8 @@ PlaybackPanel::PlaybackPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("playbackPanel");
   controls_ = new PlaybackControls(this);
   plots_ = new StepPlots(this);
-  plots_->setEmptyText(tr("No playback run. Run > Playback… runs one; File > Open Run… opens a saved one."));
+  plots_->setEmptyText(
+      tr("No playback run. Run > Playback… (Ctrl+P) runs one; File > Open Playback Run… opens a saved one."));
   summary_ = new QWidget(this);
   auto* form = new QFormLayout(summary_);
   form->setContentsMargins(4, 0, 4, 0);

@@ -4,8 +4,8 @@
 
 #include <QCommandLineParser>
 
-#include "util/csv.h"
 #include "dataset/load.h"
+#include "util/csv.h"
 
 namespace hl::gui {
 

@@ -53,7 +53,7 @@ endif()
 
 # The workbench end to end through the real main window (panel screenshots in screenshots/).
 hominglab_add_test(gui_workbench_test
-  SOURCES qt_environment.cpp workbench_test.cpp workbench_state_test.cpp
+  SOURCES qt_environment.cpp workbench_test.cpp workbench_state_test.cpp workbench_layout_test.cpp
   DEPS hl_gui_app hl_widgets hl_dataset hl_features hl_eval hl_homing Qt6::Test nlohmann_json::nlohmann_json
   LABELS gui
   ENV QT_QPA_PLATFORM=offscreen HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots
@@ -61,6 +61,10 @@ hominglab_add_test(gui_workbench_test
 # Its event-loop latency probe measures the GUI thread beside the field's own workers, not
 # beside other test programs competing for the same two cores.
 set_tests_properties(gui_workbench_test PROPERTIES RUN_SERIAL TRUE)
+# The default layout checked again with every length doubled (a HiDPI screen at 2x scaling).
+add_test(NAME gui_workbench_layout_2x COMMAND gui_workbench_test --gtest_filter=WindowSizes/*)
+set_tests_properties(gui_workbench_layout_2x PROPERTIES TIMEOUT 300 LABELS gui ENVIRONMENT
+  "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT};QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2")
 
 # The executable end to end (its own process, so it runs the real main()).
 if(TARGET hominglab-cli)

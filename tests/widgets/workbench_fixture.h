@@ -12,6 +12,7 @@
 #include <QPixmap>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QStringList>
 
 #include "dataset/load.h"
