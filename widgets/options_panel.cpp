@@ -4,6 +4,7 @@
 
 #include <QComboBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -45,8 +46,12 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   buttons->addStretch(1);
   buttons->addWidget(apply);
   buttons->addWidget(reset);
+  preset_state_ = new QLabel(this);
+  preset_state_->setObjectName("preset_state");
+  preset_state_->setWordWrap(true);
   layout->addLayout(top);
   layout->addLayout(buttons);
+  layout->addWidget(preset_state_);
   // One section at a time over the dock's whole height (a toolbox of twelve headers left a
   // few rows for the open one in an 800-pixel window).
   auto* choose = new QHBoxLayout;
@@ -141,14 +146,39 @@ bool OptionsPanel::applyPreset(const QString& name_or_file, QString* error) {
   }
   value_.homing = h;
   refreshAll();
+  const QFileInfo file(name_or_file);
+  preset_name_ = file.exists() ? file.fileName() : name_or_file;
+  preset_fingerprint_ = fingerprint(Group::Homing);
   changed();
   return true;
+}
+
+bool OptionsPanel::presetModified() const {
+  return !preset_name_.isEmpty() && fingerprint(Group::Homing) != preset_fingerprint_;
+}
+
+QString OptionsPanel::presetText() const {
+  if (preset_name_.isEmpty()) return tr("none");
+  return presetModified() ? tr("%1 (modified)").arg(preset_name_) : preset_name_;
+}
+
+QString OptionsPanel::summaryText() const {
+  const FeatureOptions& f = value_.features;
+  QString match = QString::fromStdString(f.match.matcher);
+  if (f.match.ratio < 1.0) match += tr(" ratio %1").arg(f.match.ratio, 0, 'f', 2);
+  if (f.match.mutual) match += tr(" mutual");
+  if (f.match.geometric != "none") match += ", " + QString::fromStdString(f.match.geometric);
+  return tr("%1, %2 · preset %3").arg(QString::fromStdString(f.extractor.name), match, presetText());
 }
 
 void OptionsPanel::resetToDefaults() {
   PlaybackOptions d;
   d.features.view = value_.features.view;  // the dataset's view, not an option shown here
-  setOptions(d);
+  value_ = d;
+  refreshAll();
+  preset_name_ = tr("defaults");
+  preset_fingerprint_ = fingerprint(Group::Homing);
+  changed();
 }
 
 void OptionsPanel::applyClicked() {
@@ -171,6 +201,8 @@ void OptionsPanel::save(QSettings& settings) const {
   for (const PresetField& pf : presetFields())
     settings.setValue(QString::fromStdString(pf.name()), QString::fromStdString(presetValue(value_.homing, pf.name())));
   settings.setValue("features.view", QString::fromStdString(value_.features.view));
+  settings.setValue("preset.name", preset_name_);
+  settings.setValue("preset.fingerprint", QString::fromStdString(preset_fingerprint_));
   settings.endGroup();
 }
 
@@ -195,6 +227,10 @@ void OptionsPanel::restore(QSettings& settings) {
   }
   if (settings.contains("features.view"))
     value_.features.view = settings.value("features.view").toString().toStdString();
+  if (settings.contains("preset.name")) {
+    preset_name_ = settings.value("preset.name").toString();
+    preset_fingerprint_ = settings.value("preset.fingerprint").toString().toStdString();
+  }
   settings.endGroup();
   refreshAll();
   changed();
@@ -223,6 +259,10 @@ void OptionsPanel::changed() {
     section_->setItemText(static_cast<int>(i), e.isEmpty() ? titles_[i] : titles_[i] + QStringLiteral("  ⚠"));
     section_->setItemData(static_cast<int>(i), e, Qt::ToolTipRole);
   }
+  preset_state_->setText(preset_name_.isEmpty() ? tr("No preset applied.")
+                         : presetModified()     ? tr("Applied: %1, modified since.").arg(preset_name_)
+                                                : tr("Applied: %1.").arg(preset_name_));
+  emit summaryChanged();
   const QString error = validationError();
   status_->setText(error);
   status_->setVisible(!error.isEmpty());

@@ -50,6 +50,13 @@ class OptionsPanel : public QWidget {
   // current homing options. On error *error (if given) says why and nothing changes.
   bool applyPreset(const QString& name_or_file, QString* error);
   void resetToDefaults();
+  // The preset last applied ("defaults" after a reset, "" before any) and whether a homing
+  // option changed since; presetText(): "table-4.1", "table-4.1 (modified)", "none".
+  QString presetName() const { return preset_name_; }
+  bool presetModified() const;
+  QString presetText() const;
+  // What the status bar shows: "sift-upright, bf ratio 0.60 mutual, epipolar · preset table-4.1 (modified)".
+  QString summaryText() const;
 
   // Every field under the group "options" (homing fields by their preset key, as preset text).
   void save(QSettings& settings) const;
@@ -69,6 +76,7 @@ class OptionsPanel : public QWidget {
   void featuresChanged();  // extractor or matcher options changed (the app recomputes matches)
   void homingChanged();    // a method's options changed (the app recomputes vectors)
   void playbackChanged();  // the playback runner's options changed
+  void summaryChanged();   // summaryText() may read differently (any edit, valid or not)
 
  private:
   enum class Group { Features, Homing, Playback };
@@ -87,7 +95,10 @@ class OptionsPanel : public QWidget {
   std::vector<QString> titles_;
   std::string emitted_[3];  // fingerprints last announced, per Group
   QComboBox* preset_;
-  QComboBox* section_;  // which section's form shows
+  QComboBox* section_;    // which section's form shows
+  QLabel* preset_state_;  // "Applied: table-4.1, modified since"
+  QString preset_name_;
+  std::string preset_fingerprint_;  // the homing options right after it was applied
   QStackedWidget* pages_;
   QLabel* status_;
 };

@@ -6,6 +6,7 @@ hominglab_add_library(hl_gui_app
   SOURCES
     command_line.cpp
     dataset_drop.cpp
+    dataset_options.cpp
     help_dialog.cpp
     job_runner.cpp
     load_jobs.cpp

@@ -9,6 +9,7 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFrame>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -78,6 +79,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
       own_settings_(options_.settings ? nullptr : std::make_unique<QSettings>()),
       settings_(options_.settings ? options_.settings : own_settings_.get()),
       recent_(settings_),
+      dataset_options_(settings_),
       dataset_panel_(new DatasetPanel),
       view_(new SnapshotView),
       sensors_(new SensorPanel),
@@ -92,6 +94,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
                               workbench_, this)),
       cancel_(new QToolButton),
       status_info_(new QLabel),
+      options_info_(new QLabel),
       busy_(new QProgressBar),
       loads_(new JobRunner(this)) {
   setAcceptDrops(true);
@@ -108,7 +111,14 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   cancel_->setText(tr("Cancel"));
   cancel_->setToolTip(tr("Stop the running computations (Esc)"));
   cancel_->setVisible(false);
+  options_info_->setObjectName("optionsStatus");
+  statusBar()->addPermanentWidget(options_info_);
+  auto* rule = new QFrame;
+  rule->setFrameShape(QFrame::VLine);
+  rule->setFrameShadow(QFrame::Sunken);
+  statusBar()->addPermanentWidget(rule);
   statusBar()->addPermanentWidget(status_info_);
+  connect(options_panel_, &OptionsPanel::summaryChanged, this, &MainWindow::updateOptionsStatus);
   statusBar()->addPermanentWidget(busy_);
   statusBar()->addPermanentWidget(cancel_);
 
@@ -121,6 +131,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
     restoreState(settings_->value(kStateKey).toByteArray());
   }
   updateTitleAndStatus();
+  updateOptionsStatus();
 }
 
 MainWindow::~MainWindow() {
@@ -188,6 +199,8 @@ void MainWindow::openDataset(const QString& path, const QString& select_id, cons
 
 void MainWindow::datasetLoaded(std::shared_ptr<const Dataset> dataset, const QString& path, const QString& select_id) {
   statusBar()->clearMessage();
+  const QString previous = dataset_ ? displayName(*dataset_, dataset_path_) : QString();
+  dataset_options_.save(dataset_path_, *options_panel_);  // what was used on the dataset we leave
   dataset_ = std::move(dataset);
   dataset_path_ = QFileInfo(path).absoluteFilePath();
   recent_.add(dataset_path_);
@@ -196,7 +209,10 @@ void MainWindow::datasetLoaded(std::shared_ptr<const Dataset> dataset, const QSt
   workbench_->setDataset(dataset_);
   router_->clearPanels(dataset_);
   sensors_->clear();
+  // After the workbench has the new dataset (no pair yet): the restored options recompute nothing old.
+  options_origin_ = dataset_options_.restore(dataset_path_, previous, *options_panel_);
   updateTitleAndStatus();
+  updateOptionsStatus();
   emit datasetOpened(dataset_path_);
 
   if (dataset_->snapshots.empty()) {
@@ -217,6 +233,7 @@ void MainWindow::datasetLoaded(std::shared_ptr<const Dataset> dataset, const QSt
 
 void MainWindow::closeDataset() {
   loads_->cancel(QStringLiteral("open"));  // a load still running is dropped
+  dataset_options_.save(dataset_path_, *options_panel_);
   dataset_.reset();
   dataset_path_.clear();
   dataset_panel_->setDataset(nullptr);
@@ -296,6 +313,18 @@ void MainWindow::updateTitleAndStatus() {
   status_info_->setToolTip(dataset_path_);
 }
 
+QString MainWindow::optionsStatus() const {
+  const QString summary = options_panel_->summaryText();
+  return options_origin_.isEmpty() ? summary : summary + QStringLiteral(" · ") + options_origin_;
+}
+
+void MainWindow::updateOptionsStatus() {
+  options_info_->setText(optionsStatus());
+  options_info_->setToolTip(
+      tr("Extractor and matcher in use, the preset last applied (modified: an option "
+         "changed since) and where these options came from. Edit them in the Options dock."));
+}
+
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   if (!datasetDirFromMime(*event->mimeData()).isEmpty()) event->acceptProposedAction();
 }
@@ -311,6 +340,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   workbench_->jobs().cancelAll();
   loads_->cancelAll();
   options_panel_->save(*settings_);
+  dataset_options_.save(dataset_path_, *options_panel_);
   if (options_.restore_layout) {
     settings_->setValue(kGeometryKey, saveGeometry());
     settings_->setValue(kStateKey, saveState());

@@ -22,6 +22,7 @@
 
 #include "dataset/dataset.h"
 #include "dataset/import_options.h"
+#include "dataset_options.h"
 #include "playback/playback.h"
 #include "recent_datasets.h"
 
@@ -105,6 +106,8 @@ class MainWindow : public QMainWindow {
   SnapshotView* snapshotView() const { return view_; }
   SensorPanel* sensorPanel() const { return sensors_; }
   RecentDatasets& recentDatasets() { return recent_; }
+  // The status bar's options summary: extractor, matcher, preset and where the options came from.
+  QString optionsStatus() const;
   // File > Open Recent; each dataset entry carries its path as QAction::data().
   QMenu* recentMenu() const { return recent_menu_; }
 
@@ -144,11 +147,14 @@ class MainWindow : public QMainWindow {
   void viewsLoaded(const ViewsJobResult& result);
   void reportError(const QString& title, const QString& message);
   void updateTitleAndStatus();
+  void updateOptionsStatus();
 
   MainWindowOptions options_;
   std::unique_ptr<QSettings> own_settings_;
   QSettings* settings_;
   RecentDatasets recent_;
+  DatasetOptions dataset_options_;
+  QString options_origin_;  // "options carried over from lab-stereo"
 
   DatasetPanel* dataset_panel_;
   SnapshotView* view_;
@@ -166,6 +172,7 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QMenu* view_menu_ = nullptr;
   QLabel* status_info_;
+  QLabel* options_info_;
   QProgressBar* busy_;
 
   JobRunner* loads_;       // dataset loads, slot "open": a newer open supersedes an older one

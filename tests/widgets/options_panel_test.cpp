@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -243,6 +244,40 @@ TEST(OptionsPanel, ResetToDefaults) {
   EXPECT_EQ(features.count(), 1);
   EXPECT_EQ(playback.count(), 1);
   EXPECT_EQ(editor<QComboBox>(p, "extractor.name")->currentText(), "sift-upright");
+}
+
+// The preset last applied is shown with "modified" once a homing option moves from it; the
+// status bar's summary names the extractor, the matcher and that preset.
+TEST(OptionsPanel, PresetStateFollowsEditsAndTheSummaryNamesWhatIsInUse) {
+  OptionsPanel p;
+  EXPECT_EQ(p.presetText(), "none");
+  QString error;
+  ASSERT_TRUE(p.applyPreset("table-4.1", &error)) << error.toStdString();
+  EXPECT_EQ(p.presetText(), "table-4.1");
+  EXPECT_EQ(editor<QLabel>(p, "preset_state")->text(), "Applied: table-4.1.");
+  QSignalSpy summary(&p, &OptionsPanel::summaryChanged);
+  editor<QDoubleSpinBox>(p, "hsv.tol_deg")->setValue(20.0);
+  EXPECT_TRUE(p.presetModified());
+  EXPECT_EQ(p.presetText(), "table-4.1 (modified)");
+  EXPECT_EQ(editor<QLabel>(p, "preset_state")->text(), "Applied: table-4.1, modified since.");
+  EXPECT_GE(summary.count(), 1);
+  editor<QDoubleSpinBox>(p, "hsv.tol_deg")->setValue(15.0);  // back to the preset's value
+  EXPECT_EQ(p.presetText(), "table-4.1");
+  // An extractor or matcher edit is not a preset change, but the summary shows it.
+  editor<QComboBox>(p, "extractor.name")->setCurrentText("orb");
+  EXPECT_EQ(p.presetText(), "table-4.1");
+  EXPECT_EQ(p.summaryText(), "orb, bf ratio 0.60 mutual, epipolar · preset table-4.1");
+  p.resetToDefaults();
+  EXPECT_EQ(p.presetText(), "defaults");
+  // The state survives the settings.
+  test::TempDir tmp;
+  QSettings s(QString::fromStdString((tmp.path() / "o.ini").string()), QSettings::IniFormat);
+  ASSERT_TRUE(p.applyPreset("table-4.1", &error));
+  editor<QDoubleSpinBox>(p, "hsv.tol_deg")->setValue(21.0);
+  p.save(s);
+  OptionsPanel q;
+  q.restore(s);
+  EXPECT_EQ(q.presetText(), "table-4.1 (modified)");
 }
 
 TEST(OptionsPanel, SettingsRoundTrip) {

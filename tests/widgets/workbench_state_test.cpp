@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include <QLabel>
 #include <QTest>
 #include <nlohmann/json.hpp>
 
@@ -185,6 +186,34 @@ TEST_F(WorkbenchStateFixture, OpeningASecondDatasetLeavesNothingOfTheFirst) {
   ASSERT_NE(pair, nullptr);
   EXPECT_EQ(pair->home_snapshot.id, ds->snapshots[static_cast<size_t>(window->workbench()->home())].id);
   EXPECT_NE(ds->find(pair->current_snapshot.id), nullptr);
+  EXPECT_TRUE(waitUntilDrained());
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+}
+
+TEST_F(WorkbenchStateFixture, OptionsAreRememberedPerDatasetAndACarryOverIsShown) {
+  auto extractor = [&] { return window->optionsPanel()->options().features.extractor.name; };
+  auto setExtractor = [&](const char* name) {
+    PlaybackOptions o = window->optionsPanel()->options();
+    o.features.extractor.name = name;
+    window->optionsPanel()->setOptions(o);
+  };
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
+  setExtractor("orb");
+  EXPECT_TRUE(window->optionsStatus().startsWith("orb, bf")) << window->optionsStatus().toStdString();
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "room-panorama"));
+  // A dataset seen for the first time keeps the options in use, and the status bar says so.
+  EXPECT_EQ(extractor(), "orb");
+  EXPECT_TRUE(window->optionsStatus().endsWith("options carried over from lab-stereo"))
+      << window->optionsStatus().toStdString();
+  EXPECT_EQ(window->findChild<QLabel*>("optionsStatus")->text(), window->optionsStatus());
+  setExtractor("akaze");
+  // Back on lab-stereo its own options come back; then room-panorama's.
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
+  EXPECT_EQ(extractor(), "orb");
+  EXPECT_TRUE(window->optionsStatus().endsWith("options remembered for this dataset"))
+      << window->optionsStatus().toStdString();
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "room-panorama"));
+  EXPECT_EQ(extractor(), "akaze");
   EXPECT_TRUE(waitUntilDrained());
   EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
 }
