@@ -21,6 +21,8 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "geometry/angles.h"
+#include "homing/registry.h"
 #include "widgets/results_model.h"
 
 namespace hl {
@@ -122,10 +124,35 @@ void ResultsTable::setResults(std::vector<MethodResult> rows) {
   updateNotes();
 }
 
+namespace {
+
+// Why a large direction error can be right: HSV and RHSV output their controller's command
+// (turn by a, then drive along x), which points home only when home lies on the robot's axis
+// after the turn (docs/algorithms.md, "HSV"). Said where the truth shows a large error.
+QString directionCaveat(const MethodResult& r) {
+  constexpr double kLarge = 45.0 * kPi / 180.0;
+  if (!r.errors || !r.errors->direction || *r.errors->direction <= kLarge) return {};
+  MotionKind motion;
+  try {
+    motion = methodInfo(r.method).motion;
+  } catch (const std::invalid_argument&) {
+    return {};  // a row of a method this build does not register
+  }
+  if (motion != MotionKind::StereoStep && motion != MotionKind::StereoSonar) return {};
+  return QObject::tr("direction error %1°: its direction is the turn-then-drive command of Fang & Lyons 2018 "
+                     "(turn by the heading change, then drive along the new heading), not a bearing to home; it "
+                     "points home only when home lies on the robot's axis after the turn.")
+      .arg(rad2deg(*r.errors->direction), 0, 'f', 0);
+}
+
+}  // namespace
+
 void ResultsTable::updateNotes() {
   QString html;
   for (int r = 0; r < model_->rowCount(); ++r) {
-    const QString note = model_->text(r, ResultsModel::Note);
+    QString note = model_->text(r, ResultsModel::Note);
+    const QString caveat = directionCaveat(model_->results()[static_cast<size_t>(r)]);
+    if (!caveat.isEmpty()) note = note.isEmpty() ? caveat : note + "; " + caveat;
     if (note.isEmpty()) continue;
     html += QStringLiteral("<p style='margin:0 0 4px 0'><b>%1</b> (%2): %3</p>")
                 .arg(model_->text(r, ResultsModel::Method).toHtmlEscaped(),

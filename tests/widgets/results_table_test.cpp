@@ -161,6 +161,30 @@ TEST(ResultsTable, CsvQuotesNotesAndLeavesUnknownsEmpty) {
   EXPECT_TRUE(m->index(0, ResultsModel::Direction).data(Qt::TextAlignmentRole).value<Qt::Alignment>() & Qt::AlignRight);
 }
 
+// Every note is readable whole in the notes pane (the table's note column is hidden), and a
+// large direction error of HSV or RHSV says why it can be right.
+TEST(ResultsTable, NotesPaneShowsEveryNoteWholeAndExplainsHsvsLargeErrors) {
+  ResultsTable t;
+  std::vector<MethodResult> rows = {synthetic("hsv", 10.0), synthetic("argyros", 10.0),
+                                    synthetic("rhsv", 10.0, "tilt compensation off")};
+  rows.push_back(MethodResult{
+      "alv", failure(HomingStatus::Degenerate, "needs the home and current compass headings", 2), std::nullopt});
+  for (auto& r : rows) r.errors = MethodErrors{deg2rad(148.0), std::nullopt, std::nullopt};
+  t.setResults(rows);
+  const QString notes = t.notesText();
+  EXPECT_TRUE(notes.contains("alv (degenerate): needs the home and current compass headings")) << notes.toStdString();
+  EXPECT_TRUE(notes.contains("hsv (ok): direction error 148°: its direction is the turn-then-drive command"))
+      << notes.toStdString();
+  EXPECT_TRUE(notes.contains("rhsv (ok): tilt compensation off; direction error 148°")) << notes.toStdString();
+  EXPECT_FALSE(notes.contains("argyros")) << "a bearing method's error is just an error";
+  EXPECT_TRUE(t.table()->isColumnHidden(ResultsModel::Note));
+  rows[0].errors->direction = deg2rad(20.0);  // small: nothing to explain
+  t.setResults({rows[0]});
+  EXPECT_EQ(t.notesText(), "");
+  t.clear();
+  EXPECT_EQ(t.notesText(), "");
+}
+
 TEST(ResultsTable, ExportWritesTheCsvAndNamesAnUnwritableFile) {
   test::TempDir tmp;
   ResultsTable t;
