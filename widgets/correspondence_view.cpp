@@ -203,6 +203,8 @@ void CorrespondenceView::setFlags(std::vector<MatchFlags> flags, const QString& 
 
 void CorrespondenceView::clearFlags() { setFlags({}, {}); }
 
+QString CorrespondenceView::message() const { return message_->isVisible() ? message_->text() : QString(); }
+
 void CorrespondenceView::showMessage(const QString& text) {
   pair_.reset();
   flags_.clear();

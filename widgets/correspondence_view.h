@@ -60,6 +60,7 @@ class CorrespondenceView : public QWidget {
   void clearFlags();
   // Replaces the content (drops the pair), e.g. "Matching…" or an error.
   void showMessage(const QString& text);
+  QString message() const;  // the message shown instead of a pair, "" while a pair shows
 
   void setCategoryVisible(MatchCategory c, bool visible);
   bool categoryVisible(MatchCategory c) const;

@@ -264,11 +264,25 @@ void paintMap(QPainter& p, const MapScene& scene, const QRectF& target, const Ma
     drawMapRobot(p, at, c->heading, kMapCurrentRobotColour);
   }
   if (scene.show_run) drawCursor(p, scene, t, vector_px);
+  if (const QString empty = mapEmptyText(scene); !empty.isEmpty()) {
+    p.setPen(QColor(110, 110, 110));
+    p.drawText(layout.data.adjusted(24, 24, -24, -24), Qt::AlignCenter | Qt::TextWordWrap, empty);
+  }
   p.restore();
   p.save();
   p.setRenderHint(QPainter::Antialiasing);
   drawMapLegend(p, scene, layout.legend, t.scale);
   p.restore();
+}
+
+QString mapEmptyText(const MapScene& scene) {
+  if (scene.run || !scene.field.empty() || drawnSnapshotCount(scene) > 0) return {};
+  if (!scene.dataset) return QObject::tr("No dataset: File > Open Dataset… shows its snapshots here.");
+  if (!scene.show_dataset) return {};
+  if (std::none_of(scene.dataset->snapshots.begin(), scene.dataset->snapshots.end(),
+                   [](const Snapshot& s) { return s.ground_truth.has_value(); }))
+    return QObject::tr("No snapshot of this dataset has a ground-truth position, so the map has nothing to place.");
+  return QObject::tr("The set shown has no snapshot with a ground-truth position.");
 }
 
 int fieldArrowCount(const MapScene& scene) {

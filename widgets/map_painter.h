@@ -82,6 +82,9 @@ MapTransform mapTransform(const MapScene& scene, const QRectF& target);
 void paintMap(QPainter& painter, const MapScene& scene, const QRectF& target);
 void paintMap(QPainter& painter, const MapScene& scene, const QRectF& target, const MapTransform& t);
 
+// What an empty map says ("" when it draws something): no dataset, or no position to place.
+QString mapEmptyText(const MapScene& scene);
+
 int fieldArrowCount(const MapScene& scene);  // arrows paintMap draws for the field (rows with a direction; 0 hidden)
 bool snapshotDrawn(const MapScene& scene, int index);  // has ground truth, is visible and the dataset is shown
 int drawnSnapshotCount(const MapScene& scene);

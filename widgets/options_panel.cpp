@@ -40,7 +40,7 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   auto* reset = new QPushButton(tr("Reset to defaults"), this);
   reset->setObjectName("reset");
   // Two rows, so the dock fits beside the dataset list at 1280 px.
-  top->addWidget(new QLabel(tr("Preset"), this));
+  top->addWidget(new QLabel(tr("Apply preset"), this));  // a chooser; what is applied shows below
   top->addWidget(preset_, 1);
   auto* buttons = new QHBoxLayout;
   buttons->addStretch(1);

@@ -75,6 +75,15 @@ void PanelRouter::connectWorkbench() {
 
 void PanelRouter::chooseDefaultPair(const Dataset& ds) {
   if (ds.snapshots.empty()) return;
+  if (ds.snapshots.size() == 1) {  // nothing to pair: say so instead of matching a view with itself
+    p_.dataset->setHome(0);
+    workbench_->setHome(0);
+    const QString why = tr("This dataset has one snapshot (%1): a homing pair needs a home and a second, current view.")
+                            .arg(QString::fromStdString(ds.snapshots.front().id));
+    p_.matches->showMessage(why);
+    p_.results->showMessage(why);
+    return;
+  }
   int home = firstInSet(ds, "home");
   if (home < 0) home = 0;
   int current = firstInSet(ds, "current");

@@ -13,8 +13,10 @@
 
 #include "sample_dataset.h"
 #include "testing.h"
+#include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
 #include "widgets/image_view.h"
+#include "widgets/results_table.h"
 #include "widgets/sensor_panel.h"
 #include "widgets/snapshot_list.h"
 #include "widgets/snapshot_list_model.h"
@@ -96,6 +98,15 @@ TEST_F(WindowFixture, OpensANativeDatasetAndShowsItsFirstSnapshot) {
   EXPECT_EQ(window->sensorPanel()->value(SensorPanel::kCompass), QString::fromUtf8("30.0°"));
   EXPECT_EQ(window->recentDatasets().paths().value(0), window->datasetPath());
   EXPECT_FALSE(window->isLoading());
+}
+
+TEST_F(WindowFixture, ASingleSnapshotSaysAPairNeedsTwo) {
+  ASSERT_TRUE(openAndWait(sample("one", 1)));
+  EXPECT_TRUE(window->correspondenceView()->message().contains("one snapshot (s0)"))
+      << window->correspondenceView()->message().toStdString();
+  EXPECT_TRUE(window->resultsTable()->message().contains("a homing pair needs"))
+      << window->resultsTable()->message().toStdString();
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
 }
 
 TEST_F(WindowFixture, SelectsTheRequestedSnapshotAndFollowsTheList) {

@@ -175,5 +175,21 @@ TEST_F(LegendTest, CheckBoxesShowAndHideEachLayer) {
   EXPECT_TRUE(view.layerShown(MapLayer::Field));
 }
 
+TEST(MapEmptyState, SaysWhyNothingIsDrawn) {
+  MapView view;
+  view.resize(600, 400);
+  EXPECT_TRUE(mapEmptyText(view.scene()).startsWith("No dataset")) << mapEmptyText(view.scene()).toStdString();
+  auto blind = std::make_shared<Dataset>(*room());
+  for (Snapshot& s : blind->snapshots) s.ground_truth.reset();
+  view.setDataset(blind);
+  EXPECT_TRUE(mapEmptyText(view.scene()).contains("ground-truth position")) << mapEmptyText(view.scene()).toStdString();
+  EXPECT_GT(countIn(view.grab().toImage(), view.layout().data, QColor(110, 110, 110)), 20) << "the words are drawn";
+  view.setVisibleSnapshots(std::vector<bool>(room()->snapshots.size(), false));
+  view.setDataset(room());
+  EXPECT_EQ(mapEmptyText(view.scene()), "");
+  view.setVisibleSnapshots(std::vector<bool>(room()->snapshots.size(), false));
+  EXPECT_TRUE(mapEmptyText(view.scene()).startsWith("The set shown")) << mapEmptyText(view.scene()).toStdString();
+}
+
 }  // namespace
 }  // namespace hl

@@ -9,6 +9,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
@@ -311,6 +312,14 @@ TEST(HelpTest, EveryMethodHasItsPaper) {
     EXPECT_TRUE(html.contains(QString::fromStdString(m.citation).toHtmlEscaped())) << m.name;
   }
   EXPECT_TRUE(html.contains("bob")) << "formats come from the importer table";
+  // Every file the help names exists (it once cited a FORMATS.md the repository never had).
+  const QRegularExpression file(R"(\b[\w-]+(?:/[\w.-]+)*\.md\b)");
+  int named = 0;
+  for (auto it = file.globalMatch(html); it.hasNext(); ++named) {
+    const QString path = it.next().captured(0);
+    EXPECT_TRUE(std::filesystem::exists(sourceRoot() / path.toStdString())) << path.toStdString();
+  }
+  EXPECT_GE(named, 3);
 }
 
 }  // namespace
