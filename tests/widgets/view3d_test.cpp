@@ -206,7 +206,7 @@ TEST_F(View3DTest, RealMatchesJoinTheClouds) {
   const QString dir = qEnvironmentVariable("HOMINGLAB_SCREENSHOT_DIR");
   if (!dir.isEmpty()) {
     std::filesystem::create_directories(dir.toStdString());
-    EXPECT_TRUE(shot.save(dir + "/view3d.png"));
+    EXPECT_TRUE(view_.exportImage().save(dir + "/view3d.png"));  // with its legend, as exported
   }
 }
 

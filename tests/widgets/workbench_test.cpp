@@ -312,7 +312,7 @@ TEST(HelpTest, EveryMethodHasItsPaper) {
     EXPECT_TRUE(html.contains(QString::fromStdString(m.citation).toHtmlEscaped())) << m.name;
   }
   EXPECT_TRUE(html.contains("bob")) << "formats come from the importer table";
-  // Every file the help names exists (it once cited a FORMATS.md the repository never had).
+  // Every file the help names exists (it once cited a formats file under a name the repository never had).
   const QRegularExpression file(R"(\b[\w-]+(?:/[\w.-]+)*\.md\b)");
   int named = 0;
   for (auto it = file.globalMatch(html); it.hasNext(); ++named) {
