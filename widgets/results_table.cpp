@@ -139,9 +139,10 @@ QString directionCaveat(const MethodResult& r) {
     return {};  // a row of a method this build does not register
   }
   if (motion != MotionKind::StereoStep && motion != MotionKind::StereoSonar) return {};
-  return QObject::tr("direction error %1°: its direction is the turn-then-drive command of Fang & Lyons 2018 "
-                     "(turn by the heading change, then drive along the new heading), not a bearing to home; it "
-                     "points home only when home lies on the robot's axis after the turn.")
+  return QObject::tr(
+             "direction error %1°: its direction is the turn-then-drive command of Fang & Lyons 2018 "
+             "(turn by the heading change, then drive along the new heading), not a bearing to home; it "
+             "points home only when home lies on the robot's axis after the turn.")
       .arg(rad2deg(*r.errors->direction), 0, 'f', 0);
 }
 

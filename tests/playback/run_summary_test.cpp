@@ -31,7 +31,8 @@ TEST(RunSummary, EveryStopReasonOfTheRunnerAndTheDocsHasItsMeaning) {
   // Every reason the runner writes: a quoted word given to finish(), stop or stop_reason, or
   // a kebab-case one chosen by ?: inside finish().
   const std::string runner = test::readText(test::sourceRoot() / "core/playback/playback.cpp");
-  const std::regex said(R"re((?:(?:finish\(|stop = |stop_reason = )"([a-z]+(?:-[a-z]+)*)")|(?:[?:] \(?"([a-z]+(?:-[a-z]+)+)"))re");
+  const std::regex said(
+      R"re((?:(?:finish\(|stop = |stop_reason = )"([a-z]+(?:-[a-z]+)*)")|(?:[?:] \(?"([a-z]+(?:-[a-z]+)+)"))re");
   std::set<std::string> written;
   for (auto it = std::sregex_iterator(runner.begin(), runner.end(), said); it != std::sregex_iterator(); ++it)
     written.insert((*it)[1].matched ? (*it)[1].str() : (*it)[2].str());
