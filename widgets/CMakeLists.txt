@@ -12,6 +12,7 @@ hominglab_add_library(hl_widgets
     dataset_panel.cpp
     depth_legend.cpp
     depth_view.cpp
+    elided_label.cpp
     display_format.cpp
     false_colour.cpp
     image_view.cpp

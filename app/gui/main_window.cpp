@@ -29,6 +29,7 @@
 #include "panel_router.h"
 #include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
+#include "widgets/elided_label.h"
 #include "widgets/map_view.h"
 #include "widgets/options_panel.h"
 #include "widgets/playback_controls.h"
@@ -93,8 +94,8 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
       router_(new PanelRouter({dataset_panel_, matches_, results_, map_, view3d_, options_panel_, playback_},
                               workbench_, this)),
       cancel_(new QToolButton),
-      status_info_(new QLabel),
-      options_info_(new QLabel),
+      status_info_(new ElidedLabel),
+      options_info_(new ElidedLabel),
       busy_(new QProgressBar),
       loads_(new JobRunner(this)) {
   setAcceptDrops(true);
@@ -294,7 +295,7 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 void MainWindow::updateTitleAndStatus() {
   if (!dataset_) {
     setWindowTitle(QStringLiteral("HomingLab"));
-    status_info_->setText(tr("No dataset"));
+    status_info_->setFullText(tr("No dataset"));
     return;
   }
   const Dataset& ds = *dataset_;
@@ -309,8 +310,7 @@ void MainWindow::updateTitleAndStatus() {
   for (const auto& s : ds.sets()) sets << QString::fromStdString(s);
   if (!sets.isEmpty()) parts << tr("sets: %1").arg(sets.join(", "));
   if (ds.grid) parts << tr("grid %1×%2").arg(ds.grid->nx).arg(ds.grid->ny);
-  status_info_->setText(parts.join(QStringLiteral(" · ")));
-  status_info_->setToolTip(dataset_path_);
+  status_info_->setFullText(parts.join(QStringLiteral(" · ")));
 }
 
 QString MainWindow::optionsStatus() const {
@@ -319,10 +319,7 @@ QString MainWindow::optionsStatus() const {
 }
 
 void MainWindow::updateOptionsStatus() {
-  options_info_->setText(optionsStatus());
-  options_info_->setToolTip(
-      tr("Extractor and matcher in use, the preset last applied (modified: an option "
-         "changed since) and where these options came from. Edit them in the Options dock."));
+  options_info_->setFullText(optionsStatus());  // the tooltip shows it whole when the window is narrow
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

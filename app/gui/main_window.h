@@ -36,6 +36,7 @@ class QToolButton;
 namespace hl {
 class CorrespondenceView;
 class DatasetPanel;
+class ElidedLabel;
 class MapView;
 class OptionsPanel;
 class PlaybackControls;
@@ -171,8 +172,8 @@ class MainWindow : public QMainWindow {
   QToolButton* cancel_;
   QMenu* recent_menu_ = nullptr;
   QMenu* view_menu_ = nullptr;
-  QLabel* status_info_;
-  QLabel* options_info_;
+  ElidedLabel* status_info_;
+  ElidedLabel* options_info_;
   QProgressBar* busy_;
 
   JobRunner* loads_;       // dataset loads, slot "open": a newer open supersedes an older one

@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QToolButton>
 
@@ -38,6 +39,10 @@ void MainWindow::buildDocks() {
   auto* options_scroll = new QScrollArea;
   options_scroll->setWidget(options_panel_);
   options_scroll->setWidgetResizable(true);
+  // Never narrower than the forms need: the centre gives way instead (a 960-pixel window).
+  options_scroll->setMinimumWidth(options_panel_->minimumSizeHint().width() +
+                                  options_scroll->verticalScrollBar()->sizeHint().width() +
+                                  2 * options_scroll->frameWidth());
   QDockWidget* options = addDock(options_scroll, tr("Options"), "optionsDock", Qt::LeftDockWidgetArea);
   tabifyDockWidget(dataset, options);
   dataset->raise();

@@ -89,7 +89,8 @@ std::string sizeName(const ::testing::TestParamInfo<QSize>& size) {
   return std::to_string(size.param.width()) + "x" + std::to_string(size.param.height());
 }
 
-INSTANTIATE_TEST_SUITE_P(WindowSizes, LayoutFixture, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)), sizeName);
+INSTANTIATE_TEST_SUITE_P(WindowSizes, LayoutFixture,
+                         ::testing::Values(QSize(1280, 800), QSize(1920, 1080), QSize(960, 540)), sizeName);
 
 }  // namespace
 }  // namespace hl::gui

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "widgets/display_format.h"
+#include "widgets/elided_label.h"
 #include "widgets/map_view.h"
 #include "widgets/playback_controls.h"
 #include "widgets/playback_panel.h"
@@ -205,7 +206,7 @@ TEST_F(WorkbenchStateFixture, OptionsAreRememberedPerDatasetAndACarryOverIsShown
   EXPECT_EQ(extractor(), "orb");
   EXPECT_TRUE(window->optionsStatus().endsWith("options carried over from lab-stereo"))
       << window->optionsStatus().toStdString();
-  EXPECT_EQ(window->findChild<QLabel*>("optionsStatus")->text(), window->optionsStatus());
+  EXPECT_EQ(window->findChild<ElidedLabel*>("optionsStatus")->fullText(), window->optionsStatus());
   setExtractor("akaze");
   // Back on lab-stereo its own options come back; then room-panorama's.
   ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
