@@ -34,7 +34,7 @@ QString describeView(const ViewSpec& spec) {
                      .arg(s.height);
   if (spec.kind == ViewKind::StereoStrip) text += QString(", %1 sub-images").arg(spec.strip.sub_images.size());
   switch (spec.depth.kind) {
-    case DepthEncoding::Kind::None: break;
+    case DepthEncoding::Kind::None: text += ", no depth"; break;  // said, since its pane is then hidden
     case DepthEncoding::Kind::Depth16: text += ", depth"; break;
     case DepthEncoding::Kind::Disparity16: text += ", disparity depth"; break;
   }

@@ -224,12 +224,26 @@ void MainWindow::datasetLoaded(std::shared_ptr<const Dataset> dataset, const QSt
   if (!select_id.isEmpty() && !list->selectId(select_id))
     reportError(tr("Unknown snapshot"), tr("%1: no snapshot with id '%2'").arg(dataset_path_, select_id));
   if (list->currentSnapshot() < 0) list->selectSnapshot(0);
-  // Widen the dataset dock to show every column (never past a third of the window).
-  if (auto* dock = qobject_cast<QDockWidget*>(dataset_panel_->parentWidget());
-      dock && !dock->isFloating() && dock->width() < list->preferredWidth() + 12)
-    resizeDocks({dock}, {std::min(list->preferredWidth() + 12, width() / 3)}, Qt::Horizontal);
+  widenDatasetDock();
   list->table()->setFocus();  // arrow keys step through the snapshots
   router_->chooseDefaultPair(*dataset_);
+}
+
+void MainWindow::widenDatasetDock() {
+  // Every column of the list, never past a third of the window; the width comes from the map's
+  // side when the centre is already at its minimum. The dock's frame and the panel's margins
+  // around the list take kDockFrame px.
+  constexpr int kDockFrame = 24;
+  auto* dock = qobject_cast<QDockWidget*>(dataset_panel_->parentWidget());
+  auto* map = findChild<QDockWidget*>(QStringLiteral("mapDock"));
+  if (!dock || dock->isFloating()) return;
+  const int want = std::min(snapshotList()->preferredWidth() + kDockFrame, width() / 3);
+  const int more = want - dock->width();
+  if (more <= 0) return;
+  if (map && !map->isFloating() && map->width() - more >= map->minimumSizeHint().width())
+    resizeDocks({dock, map}, {want, map->width() - more}, Qt::Horizontal);
+  else
+    resizeDocks({dock}, {want}, Qt::Horizontal);
 }
 
 void MainWindow::closeDataset() {

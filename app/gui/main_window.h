@@ -149,6 +149,7 @@ class MainWindow : public QMainWindow {
   void reportError(const QString& title, const QString& message);
   void updateTitleAndStatus();
   void updateOptionsStatus();
+  void widenDatasetDock();
 
   MainWindowOptions options_;
   std::unique_ptr<QSettings> own_settings_;

@@ -20,6 +20,8 @@ TEST(SnapshotView, OneTabPerViewWithImageAndDepth) {
   ASSERT_EQ(sv.viewCount(), 2);
   EXPECT_EQ(sv.panel(0)->imageView()->image().size(), QSize(test::kPanoWidth, test::kPanoHeight));
   EXPECT_TRUE(sv.panel(0)->depthView()->isHidden());  // the panorama has no depth
+  EXPECT_TRUE(describeView(sv.panel(0)->view().spec).endsWith(", no depth"))
+      << describeView(sv.panel(0)->view().spec).toStdString();
   EXPECT_FALSE(sv.panel(1)->depthView()->isHidden());
   EXPECT_EQ(sv.panel(1)->depthView()->imageView()->image().size(), QSize(test::kStripWidth, test::kStripHeight));
 }

@@ -9,9 +9,12 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTabBar>
+#include <QTableView>
 
+#include "widgets/snapshot_list.h"
 #include "workbench_fixture.h"
 
 namespace hl::gui {
@@ -85,10 +88,28 @@ TEST_P(LayoutFixture, NothingIsClippedInAnyDockTab) {
   EXPECT_TRUE(bar.isEmpty()) << bar.join("\n  ").toStdString();
 }
 
+// In a window of at least 1280 x 800: every method's row and every column of the dataset list
+// show without scrolling.
+struct DesignSizeFixture : LayoutFixture {};
+
+TEST_P(DesignSizeFixture, EveryMethodRowAndEveryListColumnShow) {
+  window->resize(GetParam());
+  QCoreApplication::processEvents();
+  ASSERT_TRUE(openAndCompare(sourceRoot() / "datasets" / "lab-stereo"));
+  raiseDockOf(window->resultsTable());
+  raiseDockOf(window->snapshotList());
+  QCoreApplication::processEvents();
+  EXPECT_EQ(window->resultsTable()->table()->verticalScrollBar()->maximum(), 0)
+      << window->resultsTable()->rowCount() << " rows in " << window->resultsTable()->table()->height() << " px";
+  EXPECT_EQ(window->snapshotList()->table()->horizontalScrollBar()->maximum(), 0);
+}
+
 std::string sizeName(const ::testing::TestParamInfo<QSize>& size) {
   return std::to_string(size.param.width()) + "x" + std::to_string(size.param.height());
 }
 
+INSTANTIATE_TEST_SUITE_P(WindowSizes, DesignSizeFixture, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)),
+                         sizeName);
 INSTANTIATE_TEST_SUITE_P(WindowSizes, LayoutFixture,
                          ::testing::Values(QSize(1280, 800), QSize(1920, 1080), QSize(960, 540)), sizeName);
 
