@@ -81,8 +81,9 @@ class View3D : public QWidget {
   QString emptyText() const;
   QString legendText() const;  // the legend's words (no markup)
 
-  int pointCount() const;       // points currently in the scene (tests)
-  int lineCount() const;        // match lines in the scene
+  int pointCount() const;  // points currently in the scene (tests)
+  int lineCount() const;   // match lines in the scene
+  bool hasTrajectory() const { return has_path_; }
   QString messageText() const;  // the message shown instead of the render area ("" with OpenGL)
 
  private:

@@ -173,19 +173,21 @@ void PanelRouter::showRunOnMap(const PlaybackJob& job) {
   // Only a run on the open dataset shares its frame; a world's (or another dataset's) does not.
   p_.map->setDatasetShown(job.dataset && job.dataset == workbench_->dataset());
   p_.map->setRun(job.run, job.map, job.sonar);
+  std::vector<Pose> poses;
+  for (const auto& s : job.run->steps) poses.push_back(s.pose);
+  p_.view3d->setTrajectory(poses);
 }
 
 void PanelRouter::showDatasetOnMap() {
   if (p_.map->scene().show_dataset) return;
-  p_.map->clearRun();  // a run in another frame cannot share the map
+  p_.map->clearRun();  // a run in another frame cannot share the map, nor the 3D view
   p_.map->setDatasetShown(true);
+  p_.view3d->setTrajectory({});
+  p_.view3d->setRobotPose(std::nullopt);
 }
 
 void PanelRouter::showPlayback(const PlaybackJob& job) {
   showRunOnMap(job);
-  std::vector<Pose> poses;
-  for (const auto& s : job.run->steps) poses.push_back(s.pose);
-  p_.view3d->setTrajectory(poses);
   p_.playback->setRun(job.run, QString::fromStdString(job.run->method + " in " + job.run->environment + " — " +
                                                       outcomeText(*job.run)));  // the workbench moves to step 0 itself
   emit raiseDocks({"playbackDock", "mapDock"});

@@ -70,7 +70,7 @@ class PanelRouter : public QObject {
   void showVectors();
   void showPlayback(const PlaybackJob& job);
   // The map shows either a run (its field and pair vectors cleared, the dataset only when the
-  // run is on it) or the dataset; the last one the user touched.
+  // run is on it; the 3D view its trajectory) or the dataset; the last one the user touched.
   void showRunOnMap(const PlaybackJob& job);
   void showDatasetOnMap();
   void showCursor(int step);

@@ -15,6 +15,7 @@
 #include "widgets/playback_controls.h"
 #include "widgets/playback_panel.h"
 #include "widgets/step_plots.h"
+#include "widgets/view3d.h"
 #include "workbench_fixture.h"
 #include "workbench_jobs.h"
 
@@ -125,6 +126,7 @@ TEST_F(WorkbenchStateFixture, AWorldRunReplacesTheDatasetOnTheMapUntilAPairIsPic
   EXPECT_TRUE(map->scene().vectors.empty());
   EXPECT_EQ(map->scene().current, -1);
   EXPECT_NE(map->scene().run, nullptr);
+  EXPECT_TRUE(window->view3d()->hasTrajectory());
   // Picking a pair brings the dataset back and takes the world run off the map...
   QSignalSpy shown(window.get(), &MainWindow::resultsShown);
   emit window->datasetPanel()->currentChosen(3);
@@ -133,10 +135,12 @@ TEST_F(WorkbenchStateFixture, AWorldRunReplacesTheDatasetOnTheMapUntilAPairIsPic
   EXPECT_EQ(map->drawnSnapshotCount(), snapshots);
   EXPECT_EQ(map->scene().run, nullptr);
   EXPECT_FALSE(map->scene().vectors.empty());
+  EXPECT_FALSE(window->view3d()->hasTrajectory());  // the world's path is not in the dataset's frame either
   // ...and stepping the run again puts it back.
   window->playbackControls()->setStep(1);
   EXPECT_NE(map->scene().run, nullptr);
   EXPECT_FALSE(map->scene().show_dataset);
+  EXPECT_TRUE(window->view3d()->hasTrajectory());
   EXPECT_TRUE(waitUntilDrained());
   EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
 }
