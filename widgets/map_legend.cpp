@@ -171,6 +171,9 @@ void drawColourBar(QPainter& p, const QRectF& row, const QFontMetricsF& fm, cons
              Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, label);
 }
 
+// Rows end above the scale bar and the line that says how many did not fit.
+double rowsBottom(const QRectF& legend, const QFontMetricsF& fm) { return legend.bottom() - 2 * fm.height() - 22; }
+
 // 1, 2 or 5 times a power of ten, close to `length`.
 double niceLength(double length) {
   const double e = std::pow(10.0, std::floor(std::log10(length)));
@@ -229,8 +232,17 @@ void drawMapLegend(QPainter& p, const MapScene& scene, const QRectF& legend, dou
   bold.setBold(true);
   const QFontMetricsF fm(plain, p.device()), fmb(bold, p.device());
   double y = legend.top() + 4;
-  for (const Row& r : rows(scene)) {
+  const std::vector<Row> all = rows(scene);
+  for (size_t k = 0; k < all.size(); ++k) {
+    const Row& r = all[k];
     const double h = rowHeight(r, fm);
+    if (y + h > rowsBottom(legend, fm)) {  // a short map: say what is left out rather than overlap
+      p.setFont(plain);
+      p.setPen(Qt::black);
+      p.drawText(QRectF(legend.left() + 6, y, legend.width() - 12, fm.height() + 3), Qt::AlignLeft | Qt::AlignVCenter,
+                 QObject::tr("… %1 more (a taller map shows them)").arg(all.size() - k));
+      break;
+    }
     const QRectF row(legend.left() + 4, y, legend.width() - 8, h);
     y += h;
     if (r.colour_bar) {
@@ -279,6 +291,7 @@ std::optional<MapLayer> mapLegendToggleAt(const MapScene& scene, const QRectF& l
   double y = legend.top() + 4;
   for (const Row& r : rows(scene)) {
     const double h = rowHeight(r, fm);
+    if (y + h > rowsBottom(legend, fm)) break;  // not drawn (drawMapLegend)
     if (pos.y() >= y && pos.y() < y + h) return r.layer;
     y += h;
   }

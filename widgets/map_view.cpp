@@ -79,6 +79,7 @@ void MapView::setDatasetShown(bool shown) {
   if (scene_.show_dataset == shown) return;
   scene_.show_dataset = shown;
   hovered_ = -1;
+  user_.reset();  // another frame: a zoom on the old one means nothing here
   update();
 }
 
@@ -88,6 +89,7 @@ void MapView::setRun(std::shared_ptr<const PlaybackRun> run, std::vector<MapSegm
   scene_.sonar = sonar;
   scene_.cursor = -1;
   scene_.show_run = true;
+  user_.reset();  // fitted to the new run
   update();
 }
 

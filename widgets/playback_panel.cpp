@@ -107,7 +107,7 @@ void PlaybackPanel::setRun(std::shared_ptr<const PlaybackRun> run, const QString
   value("path")->setText(formatMetres(r.path_length));
   value("collisions")->setText(QString::number(r.collisions));
   value("time")->setText(
-      tr("%1 (first step %2)").arg(formatSeconds(runSeconds(r), 2), formatSeconds(r.initial_seconds, 2)));
+      tr("%1 (initial matching %2)").arg(formatSeconds(runSeconds(r), 2), formatSeconds(r.initial_seconds, 2)));
   const StepSeries s = stepSeries(r);
   plots_->setSeries({{tr("distance to home"), "m", s.distance_m},
                      {tr("direction error"), "deg", s.direction_error_deg},

@@ -63,7 +63,7 @@ View3D::View3D(QWidget* parent)
       scene_(std::make_unique<VtkScene>()),
       stack_(new QStackedWidget),
       message_(new QLabel),
-      empty_(new QLabel),
+      empty_(new QLabel(this)),  // a child even without OpenGL, where it stays hidden
       legend_(new QLabel),
       levelled_box_(new QCheckBox(tr("Levelled"))),
       point_size_(new QSpinBox) {
@@ -304,7 +304,7 @@ void View3D::updateEmptyState() {
     empty_->setText(tr("No depth in %1: their views carry no depth or 3D points, so there is nothing to place "
                        "in 3D. The matches are in the centre view.")
                         .arg(pair_ids_));
-  empty_->setVisible(nothing);
+  empty_->setVisible(nothing && gl_ != nullptr);  // without OpenGL the message page says why
   legend_->setVisible(!nothing && gl_ != nullptr);
 }
 

@@ -200,7 +200,7 @@ void MainWindow::openDataset(const QString& path, const QString& select_id, cons
 
 void MainWindow::datasetLoaded(std::shared_ptr<const Dataset> dataset, const QString& path, const QString& select_id) {
   statusBar()->clearMessage();
-  const QString previous = dataset_ ? displayName(*dataset_, dataset_path_) : QString();
+  const QString previous = dataset_ ? displayName(*dataset_, dataset_path_) : closed_name_;
   dataset_options_.save(dataset_path_, *options_panel_);  // what was used on the dataset we leave
   dataset_ = std::move(dataset);
   dataset_path_ = QFileInfo(path).absoluteFilePath();
@@ -249,6 +249,10 @@ void MainWindow::widenDatasetDock() {
 void MainWindow::closeDataset() {
   loads_->cancel(QStringLiteral("open"));  // a load still running is dropped
   dataset_options_.save(dataset_path_, *options_panel_);
+  if (dataset_) {
+    closed_name_ = displayName(*dataset_, dataset_path_);
+    options_origin_ = tr("options last used on %1").arg(closed_name_);
+  }
   dataset_.reset();
   dataset_path_.clear();
   dataset_panel_->setDataset(nullptr);
@@ -258,6 +262,7 @@ void MainWindow::closeDataset() {
   sensors_->clear();
   view_->showMessage(welcomeText());
   updateTitleAndStatus();
+  updateOptionsStatus();
 }
 
 void MainWindow::snapshotChanged(int index) {

@@ -157,6 +157,7 @@ class MainWindow : public QMainWindow {
   RecentDatasets recent_;
   DatasetOptions dataset_options_;
   QString options_origin_;  // "options carried over from lab-stereo"
+  QString closed_name_;     // the dataset closed last, whose options are the ones in use
 
   DatasetPanel* dataset_panel_;
   SnapshotView* view_;

@@ -132,7 +132,12 @@ void PanelRouter::showPair(const PairJob& pair) {
 
 void PanelRouter::showResults() {
   p_.results->setResults(workbench_->results());
-  p_.results->showMessage({});
+  const PairJob* pair = workbench_->pair();
+  p_.results->showMessage(
+      pair && pair->step < 0 && !pair->truth
+          ? tr("No ground truth for %1 and %2: the error columns stay empty.")
+                .arg(QString::fromStdString(pair->home_snapshot.id), QString::fromStdString(pair->current_snapshot.id))
+          : QString());
   if (!flag_method_.isEmpty()) p_.results->selectMethod(flag_method_);
   showVectors();
   emit resultsShown();

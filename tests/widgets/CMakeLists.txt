@@ -61,7 +61,7 @@ hominglab_add_test(gui_workbench_test
 # Its event-loop latency probe measures the GUI thread beside the field's own workers, not
 # beside other test programs competing for the same two cores.
 set_tests_properties(gui_workbench_test PROPERTIES RUN_SERIAL TRUE)
-# The default layout checked again with every length doubled (a HiDPI screen at 2x scaling).
+# The default layout checked again with device pixels doubled (a HiDPI screen at 2x scaling).
 add_test(NAME gui_workbench_layout_2x COMMAND gui_workbench_test --gtest_filter=WindowSizes/*)
 set_tests_properties(gui_workbench_layout_2x PROPERTIES TIMEOUT 300 LABELS gui ENVIRONMENT
   "HOMINGLAB_SOURCE_ROOT=${HOMINGLAB_SOURCE_ROOT};QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2")

@@ -11,11 +11,13 @@
 #include <QToolButton>
 #include <QUrl>
 
+#include "dataset/native_format.h"
 #include "sample_dataset.h"
 #include "testing.h"
 #include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
 #include "widgets/image_view.h"
+#include "widgets/map_view.h"
 #include "widgets/results_table.h"
 #include "widgets/sensor_panel.h"
 #include "widgets/snapshot_list.h"
@@ -107,6 +109,23 @@ TEST_F(WindowFixture, ASingleSnapshotSaysAPairNeedsTwo) {
   EXPECT_TRUE(window->resultsTable()->message().contains("a homing pair needs"))
       << window->resultsTable()->message().toStdString();
   EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+}
+
+TEST_F(WindowFixture, APairWithoutGroundTruthSaysTheErrorsStayEmpty) {
+  const Dataset meta = test::sampleMeta();
+  NativeWriter w(tmp.path() / "blind", meta);
+  for (int k = 0; k < 2; ++k) {
+    Snapshot s = test::sampleSnapshot(k);
+    s.ground_truth.reset();
+    s.cell.reset();
+    w.add(s, test::sampleViews(meta, k));
+  }
+  w.commit();
+  QSignalSpy results(window.get(), &MainWindow::resultsShown);
+  window->openDataset(q(tmp.path() / "blind"));
+  ASSERT_TRUE(results.wait(kWaitMs)) << errors.join("; ").toStdString();
+  EXPECT_EQ(window->resultsTable()->message(), "No ground truth for s0 and s1: the error columns stay empty.");
+  EXPECT_TRUE(mapEmptyText(window->mapView()->scene()).contains("ground-truth position"));
 }
 
 TEST_F(WindowFixture, SelectsTheRequestedSnapshotAndFollowsTheList) {

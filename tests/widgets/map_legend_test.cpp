@@ -73,6 +73,15 @@ int countIn(const QImage& image, const QRectF& r, QColor c) {
   return n;
 }
 
+// Pixels of `r` that differ between two renders of the same size.
+int differingIn(const QImage& a, const QImage& b, const QRectF& r) {
+  int n = 0;
+  for (int y = std::max(0, static_cast<int>(r.top())); y < std::min(a.height(), static_cast<int>(r.bottom())); ++y)
+    for (int x = std::max(0, static_cast<int>(r.left())); x < std::min(a.width(), static_cast<int>(r.right())); ++x)
+      n += a.pixel(x, y) == b.pixel(x, y) ? 0 : 1;
+  return n;
+}
+
 // The centre of the legend row naming `label` (rows scanned in 1 px steps; the check box rows only).
 std::optional<QPointF> toggleOf(const MapView& view, MapLayer layer) {
   const QRectF legend = view.layout().legend;
@@ -149,23 +158,32 @@ TEST_F(LegendTest, CheckBoxesShowAndHideEachLayer) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
   for (const MapLayer layer : {MapLayer::Vectors, MapLayer::Field, MapLayer::Run}) {
     SCOPED_TRACE(static_cast<int>(layer));
+    const QRectF data = view.layout().data;
+    const QImage shown = view.grab().toImage();
+    if (layer == MapLayer::Vectors) {
+      EXPECT_GT(countIn(shown, data, kProbe), 20);
+    }
+    if (layer == MapLayer::Run) {
+      EXPECT_GT(countIn(shown, data, kMapCollisionColour), 0);
+    }
     const auto at = toggleOf(view, layer);
     ASSERT_TRUE(at);
     EXPECT_TRUE(view.layerShown(layer));
     QTest::mouseClick(&view, Qt::LeftButton, {}, at->toPoint());
     EXPECT_FALSE(view.layerShown(layer));
     const QImage hidden = view.grab().toImage();
+    EXPECT_GT(differingIn(shown, hidden, data), 50) << "hiding a layer takes it off the map";
     if (layer == MapLayer::Vectors) {
-      EXPECT_EQ(countIn(hidden, view.layout().data, kProbe), 0);
-    } else if (layer == MapLayer::Field) {
-      EXPECT_EQ(view.fieldArrowCount(), 0);
-    } else {
-      EXPECT_EQ(countIn(hidden, view.layout().data, kMapCollisionColour), 0);
+      EXPECT_EQ(countIn(hidden, data, kProbe), 0);
+    }
+    if (layer == MapLayer::Run) {
+      EXPECT_EQ(countIn(hidden, data, kMapCollisionColour), 0);
     }
     const auto again = toggleOf(view, layer);  // the rows below a hidden layer moved up
     ASSERT_TRUE(again);
     QTest::mouseClick(&view, Qt::LeftButton, {}, again->toPoint());
     EXPECT_TRUE(view.layerShown(layer));
+    EXPECT_EQ(differingIn(shown, view.grab().toImage(), data), 0) << "shown again, the same map";
   }
   EXPECT_GT(view.fieldArrowCount(), 0);
   EXPECT_GT(countIn(view.grab().toImage(), view.layout().data, kProbe), 20);
@@ -173,6 +191,16 @@ TEST_F(LegendTest, CheckBoxesShowAndHideEachLayer) {
   view.setLayerShown(MapLayer::Field, false);
   view.setField(someField(*room()), "again");
   EXPECT_TRUE(view.layerShown(MapLayer::Field));
+}
+
+TEST_F(LegendTest, RowsThatDoNotFitAreLeftOutNotOverlapped) {
+  view.setField(someField(*room()), "alv");
+  view.setRun(someRun(), {}, SonarConfig::pioneer3at());
+  view.setCursorStep(0);
+  EXPECT_TRUE(toggleOf(view, MapLayer::Run));
+  view.resize(900, 260);  // the pair vectors fit, the playback's rows do not
+  EXPECT_TRUE(toggleOf(view, MapLayer::Vectors));
+  EXPECT_FALSE(toggleOf(view, MapLayer::Run)) << "a row not drawn cannot be clicked";
 }
 
 TEST(MapEmptyState, SaysWhyNothingIsDrawn) {

@@ -262,7 +262,6 @@ TEST_F(View3DTest, DraggingOrbitsAndResetViewRestores) {
   EXPECT_LT(differingPixels(before, grab()), pixels(before) / 1000);
 }
 
-// Runs in a child process on the offscreen platform (started by the test below).
 TEST_F(View3DTest, LegendNamesWhatIsDrawnAndGoesIntoTheExport) {
   const LabStereo& l = lab();
   view_.setPair(l.home_view, l.home, l.current_view, l.current);
@@ -302,6 +301,7 @@ TEST_F(View3DTest, AnEmptySceneSaysWhy) {
   EXPECT_EQ(view_.emptyText(), "");
 }
 
+// Runs in a child process on the offscreen platform (started by the test below).
 TEST(View3DOffscreen, ShowsAMessageInsteadOfRendering) {
   if (!isChild()) {
     QProcess child;

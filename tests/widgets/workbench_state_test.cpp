@@ -66,7 +66,7 @@ TEST_F(WorkbenchStateFixture, PlaybackSummaryAndPlotsEqualTheRunsJsonAlsoWhenReo
         << panel()->summaryText("stop_reason").toStdString();
     EXPECT_TRUE(
         panel()->summaryText("outcome").startsWith(j["reached_home"].get<bool>() ? "reached home" : "not home"));
-    EXPECT_TRUE(panel()->summaryText("time").endsWith("(first step " +
+    EXPECT_TRUE(panel()->summaryText("time").endsWith("(initial matching " +
                                                       formatSeconds(j["initial_ms"].get<double>() / 1000.0, 2) + ")"));
     // Four plots over the steps; the distance plot is the trajectory's error column.
     ASSERT_EQ(panel()->plots()->series().size(), 4u);
