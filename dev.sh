@@ -7,6 +7,8 @@
 #   ./dev.sh build  install what is missing and build only
 #   ./dev.sh sanitize  build everything (GUI too) with ASan + UBSan in build-asan and run its tests
 #   ./dev.sh fuzz [S]  build the libFuzzer targets with clang in build-fuzz and run each S seconds (default 20)
+#   ./dev.sh package   a Release build without tests in build-package, then its Debian packages
+#                      (hominglab_*.deb, hominglab-dev_*.deb: cmake/Packaging.cmake)
 # Safe to run repeatedly: apt runs only when a package is missing.
 # HOMINGLAB_DEBUG_INFO=lines builds with line tables only (-g1: faster to compile; CI uses it).
 # HOMINGLAB_UNITY_BUILD=ON compiles sources in batches (a clean build in half the time; CI uses it).
@@ -17,7 +19,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev libqt6opengl6-dev libgl-dev qt6-svg-dev
   libopencv-dev libeigen3-dev libvtk9-dev libpng-dev libjpeg-dev libtbb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev desktop-file-utils
   libsqlite3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri python3
   clang libclang-rt-14-dev lld
@@ -95,6 +97,15 @@ sanitize() {
   ctest_no_skips --test-dir "$dir" --output-on-failure -R "^($(echo "$retry" | paste -sd'|'))\$"
 }
 
+package() {
+  local dir=build-package
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DCMAKE_INSTALL_PREFIX=/usr \
+    -DHOMINGLAB_UNITY_BUILD=${HOMINGLAB_UNITY_BUILD:-ON} >/dev/null
+  cmake --build "$dir" -j "$JOBS"
+  (cd "$dir" && cpack)
+  echo "dev.sh: install with: sudo apt install $(ls "$PWD/$dir"/hominglab_*.deb) (and hominglab-dev_*.deb to build against it)" >&2
+}
+
 run_app() {
   local data=datasets/lab-stereo
   if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x "$BUILD_DIR/app/gui/hominglab" ]; then
@@ -118,5 +129,6 @@ case "${1:-}" in
   test) shift; install_missing; build; run_tests "$@" ;;
   sanitize) install_missing; sanitize ;;
   fuzz) install_missing; tests/fuzz/run_fuzzers.sh "${2:-20}" ;;
-  *) echo "usage: ./dev.sh run|test|build|sanitize|fuzz" >&2; exit 2 ;;
+  package) install_missing; package ;;
+  *) echo "usage: ./dev.sh run|test|build|sanitize|fuzz|package" >&2; exit 2 ;;
 esac

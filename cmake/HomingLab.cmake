@@ -60,7 +60,11 @@ function(hominglab_add_library name)
   if(NOT ARG_INCLUDE_ROOT)
     set(ARG_INCLUDE_ROOT ${HOMINGLAB_SOURCE_ROOT}/core)
   endif()
-  target_include_directories(${name} PUBLIC ${ARG_INCLUDE_ROOT} ${CMAKE_BINARY_DIR}/generated)
+  # Installed, the headers keep their "<module>/<file>.h" paths under include/hominglab/
+  # (cmake/Install.cmake), so folders such as dataset/ never land in include/ itself.
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${ARG_INCLUDE_ROOT}>
+                                            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hominglab>)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   hominglab_warnings(${name})
 endfunction()

@@ -29,3 +29,10 @@ if(HOMINGLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+
+# Installation (README "Install"): the installed programs away from the source tree, the CMake
+# package from a consumer project, and the Debian packages. Not in the sanitizer build: a
+# consumer compiled without -fsanitize cannot link instrumented libraries.
+if(NOT HOMINGLAB_SANITIZE)
+  add_subdirectory(install)
+endif()

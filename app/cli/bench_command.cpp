@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -16,6 +17,7 @@
 #include "feature_quality.h"
 #include "features/feature_cache.h"
 #include "parse.h"
+#include "progress.h"
 #include "sim/render.h"
 #include "sim/views.h"
 #include "sim/world.h"
@@ -60,8 +62,24 @@ void printQuality(const std::vector<QualityRow>& rows, std::ostream& o) {
       << std::setw(16) << 100.0 * r.unverified_share << "\n";
 }
 
+nlohmann::json qualityJson(const std::vector<QualityRow>& rows) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& r : rows)
+    j.push_back({{"extractor", r.extractor},
+                 {"distance_m", r.distance},
+                 {"roll_deg", r.roll_deg},
+                 {"pairs", r.pairs},
+                 {"features", r.features},
+                 {"kept", r.kept},
+                 {"correct_share", r.correct_share},
+                 {"unverified_share", r.unverified_share}});
+  return j;
+}
+
 // Extraction per megapixel against plain OpenCV SIFT; with `full`, matching and cache too.
-void printSpeed(const View& view, const std::string& what, int repeats, bool full, std::ostream& o) {
+// The same figures go into `j` (seconds and ratios) for --json.
+void printSpeed(const View& view, const std::string& what, int repeats, bool full, std::ostream& o, nlohmann::json& j) {
+  j = {{"view", what}, {"width", view.image.cols}, {"height", view.image.rows}, {"repeats", repeats}};
   const double mpx = static_cast<double>(view.image.total()) / 1e6;
   cv::Mat grey;
   cv::cvtColor(view.image, grey, cv::COLOR_BGR2GRAY);
@@ -79,12 +97,16 @@ void printSpeed(const View& view, const std::string& what, int repeats, bool ful
     << "  cv::SIFT::detectAndCompute       " << plain / mpx * 1000 << " ms/Mpx\n"
     << "  extractFeatures(sift)            " << ours / mpx * 1000 << " ms/Mpx   ratio " << std::setprecision(2)
     << ours / plain << "\n";
+  j["extraction"] = {{{"what", "cv::SIFT::detectAndCompute"}, {"seconds", plain}, {"ratio", 1.0}},
+                     {{"what", "extractFeatures(sift)"}, {"seconds", ours}, {"ratio", ours / plain}}};
   for (const char* name : {"sift-upright", "orb", "akaze", "column-segments"}) {
     ExtractorOptions e;
     e.name = name;
     const double t = medianSeconds(repeats, [&] { (void)extractFeatures(view, e); });
     o << "  " << std::left << std::setw(33) << ("extractFeatures(" + std::string(name) + ")") << std::right
       << std::setprecision(1) << t / mpx * 1000 << " ms/Mpx   ratio " << std::setprecision(3) << t / plain << "\n";
+    j["extraction"].push_back(
+        {{"what", "extractFeatures(" + std::string(name) + ")"}, {"seconds", t}, {"ratio", t / plain}});
   }
 
   if (!full) return;
@@ -102,6 +124,7 @@ void printSpeed(const View& view, const std::string& what, int repeats, bool ful
       m.matcher = matcher;
       const double t = medianSeconds(repeats, [&] { (void)matchFeatures(view, f, view, f, m); });
       if (n == 500 && std::string(matcher) == "bf") bf500 = t;
+      j["matching"].push_back({{"features", f.size()}, {"matcher", matcher}, {"seconds", t}, {"ratio", t / bf500}});
       o << "  " << std::setw(5) << f.size() << " x " << std::left << std::setw(6) << f.size() << std::setw(6) << matcher
         << std::right << std::setprecision(2) << std::setw(8) << t * 1000 << " ms   ratio to bf at 500 " << t / bf500
         << "\n";
@@ -120,6 +143,7 @@ void printSpeed(const View& view, const std::string& what, int repeats, bool ful
     o << "\ncache (sift-upright, " << extractFeatures(view, e).size() << " features)\n"
       << "  recompute " << std::setprecision(2) << recompute * 1000 << " ms, miss (extract + store) " << miss * 1000
       << " ms, hit " << hit * 1000 << " ms   recompute/hit " << std::setprecision(1) << recompute / hit << "\n";
+    j["cache"] = {{"recompute_seconds", recompute}, {"miss_seconds", miss}, {"hit_seconds", hit}};
   }
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
 }
@@ -132,7 +156,7 @@ int runBenchFeatures(const std::vector<std::string>& args, Io io) {
   app.name(args.empty() ? "bench features" : args[0]);
   QualitySweep sweep;
   int repeats = 5;
-  bool quality_only = false, speed_only = false;
+  bool quality_only = false, speed_only = false, json = false;
   app.add_option("--world", sweep.world, "synthetic world")->capture_default_str();
   app.add_option("--view", sweep.view, "strip or pano")->capture_default_str()->check(CLI::IsMember({"strip", "pano"}));
   app.add_option("--pairs", sweep.pairs, "random pairs per distance and roll")->capture_default_str();
@@ -144,23 +168,30 @@ int runBenchFeatures(const std::vector<std::string>& args, Io io) {
       ->check(CLI::Range(1, 1000000));
   app.add_flag("--quality-only", quality_only, "skip the speed part");
   app.add_flag("--speed-only", speed_only, "skip the quality part");
+  app.add_flag("--json", json, "print the figures as one JSON object (seconds and ratios) instead of tables");
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
-    const JobContext ctx(io.cancel, [&](double f, std::string_view what) {
-      io.err << "\rbench: " << what << " " << static_cast<int>(f * 100) << " %   " << std::flush;
-    });
+    Progress progress("bench", io, false);
+    const JobContext ctx(io.cancel, progress.fn());
+    std::ostringstream discarded;
+    std::ostream& text = json ? discarded : io.out;
+    nlohmann::json j{{"world", sweep.world}, {"view", sweep.view}, {"seed", sweep.seed}};
     if (!speed_only) {
       const auto rows = featureQuality(sweep, ctx);
-      io.err << "\n";
-      io.out << "world " << sweep.world << ", view " << sweep.view << ", seed " << sweep.seed << "\n";
-      printQuality(rows, io.out);
+      progress.done();
+      text << "world " << sweep.world << ", view " << sweep.view << ", seed " << sweep.seed << "\n";
+      printQuality(rows, text);
+      j["quality"] = qualityJson(rows);
     }
     if (!quality_only) {
       const World world = makeWorld(sweep.world);
-      printSpeed(render(world, simStripSpec(sweep.sub_width, sweep.sub_height), Pose{}), "strip", repeats, true,
-                 io.out);
-      printSpeed(render(world, simPanoramaSpec(), Pose{}), "panorama", repeats, false, io.out);
+      nlohmann::json strip, pano;
+      printSpeed(render(world, simStripSpec(sweep.sub_width, sweep.sub_height), Pose{}), "strip", repeats, true, text,
+                 strip);
+      printSpeed(render(world, simPanoramaSpec(), Pose{}), "panorama", repeats, false, text, pano);
+      j["speed"] = {strip, pano};
     }
+    if (json) io.out << j.dump(1) << "\n";
     return kExitOk;
   } catch (...) {
     return reportException(app.get_name(), io);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -12,6 +13,7 @@
 #include <stdlib.h>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -38,10 +40,22 @@ double seconds(F&& f) {
   return secondsSince(t0);
 }
 
-void row(std::ostream& o, const std::string& what, double s, double floor) {
-  o << "  " << std::left << std::setw(44) << what << std::right << std::fixed << std::setprecision(2) << std::setw(8)
-    << s << " s   ratio " << std::setprecision(2) << s / floor << "\n";
-}
+// The report's rows, printed as a table or (--json) as {"floors": [...], "stages": [...], "field": [...]}.
+struct Report {
+  std::ostream& o;
+  nlohmann::json j = nlohmann::json::object();
+  std::string section;
+  void start(const std::string& key, const std::string& title) {
+    section = key;
+    j[key] = nlohmann::json::array();
+    o << "\n" << title << "\n";
+  }
+  void row(const std::string& what, double s, double floor) {
+    j[section].push_back({{"what", what}, {"seconds", s}, {"ratio", s / floor}});
+    o << "  " << std::left << std::setw(44) << what << std::right << std::fixed << std::setprecision(2) << std::setw(8)
+      << s << " s   ratio " << std::setprecision(2) << s / floor << "\n";
+  }
+};
 
 }  // namespace
 
@@ -54,6 +68,7 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
   app.name(args.empty() ? "bench field" : args[0]);
   std::string dataset, home, method = "grad-nw";
   int threads = 0;
+  bool json = false;
   LoadFlags load;
   app.add_option("DATASET", dataset, "grid dataset folder")->required();
   app.add_option("--home", home, "home snapshot id")->required();
@@ -61,6 +76,7 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
   app.add_option("--threads", threads, "thread budget of the whole run, floors included (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 4096));
+  app.add_flag("--json", json, "print the timings as one JSON object (seconds and ratios) instead of tables");
   addLoadOptions(app, load);
   if (auto rc = parseArgs(app, args, io)) return *rc;
   try {
@@ -145,23 +161,26 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
     }
 
     const double script = decode + sift + knn;
-    std::ostream& out = io.out;
-    out << "field of " << ds.name << ", home " << home << ", " << method << ", " << n - 1 << " pairs, " << e.key()
-        << "\n\nfloors (bare OpenCV, same views)\n";
-    row(out, "decode every view", decode, decode);
-    row(out, "cv::SIFT::detectAndCompute per view", sift, sift);
-    row(out, "BFMatcher::knnMatch (k = 2) per pair", knn, knn);
-    row(out, "the script's floor (their sum)", script, script);
-    out << "\nstages (ratio to their floor)\n";
-    row(out, "extractFeatures per view (" + e.name + ")", extract, sift);
-    row(out,
-        "matchFeatures per pair (" + o.features.match.matcher +
-            (exact_kernel ? std::string(", ") + detail::bestWholeKernel() + " kernel" : std::string()) + ")",
-        match, knn);
-    out << "\nwhole field (ratio to the script's floor)\n";
-    row(out, "field --no-cache", no_cache, script);
-    row(out, "field, empty cache", empty, script);
-    row(out, "field, warm cache", warm, script);
+    std::ostringstream discarded;
+    Report r{json ? discarded : io.out, {}, {}};
+    r.o << "field of " << ds.name << ", home " << home << ", " << method << ", " << n - 1 << " pairs, " << e.key()
+        << "\n";
+    r.j = {{"dataset", ds.name}, {"home", home}, {"method", method}, {"pairs", n - 1}, {"extractor", e.key()}};
+    r.start("floors", "floors (bare OpenCV, same views)");
+    r.row("decode every view", decode, decode);
+    r.row("cv::SIFT::detectAndCompute per view", sift, sift);
+    r.row("BFMatcher::knnMatch (k = 2) per pair", knn, knn);
+    r.row("the script's floor (their sum)", script, script);
+    r.start("stages", "stages (ratio to their floor)");
+    r.row("extractFeatures per view (" + e.name + ")", extract, sift);
+    r.row("matchFeatures per pair (" + o.features.match.matcher +
+              (exact_kernel ? std::string(", ") + detail::bestWholeKernel() + " kernel" : std::string()) + ")",
+          match, knn);
+    r.start("field", "whole field (ratio to the script's floor)");
+    r.row("field --no-cache", no_cache, script);
+    r.row("field, empty cache", empty, script);
+    r.row("field, warm cache", warm, script);
+    if (json) io.out << r.j.dump(1) << "\n";
     return kExitOk;
   } catch (...) {
     return reportException(app.get_name(), io);

@@ -32,9 +32,24 @@ struct Io {
   std::ostream& out;
   std::ostream& err;
   const CancelFlag* cancel = nullptr;  // set by a terminating signal in the executable
+  bool terminal = false;               // err is a terminal: progress redraws one line (progress.h)
 };
 
 int run(const std::vector<std::string>& args, Io io);
+
+// The command table (commands.cpp). The usage text, `help CMD`, the manual pages and the bash
+// completion are all generated from it, so none of them can drift from the commands.
+struct CommandInfo {
+  std::string name;
+  std::string summary;
+  std::vector<std::string> children;  // second words with their own options: experiments, benches
+};
+std::vector<CommandInfo> commandTable();
+// What `hominglab-cli NAME [CHILD] --help` prints, made stable (stableHelp), so the manual
+// pages are the same from build to build.
+std::string commandHelp(const std::string& name, const std::string& child = "");
+// CLI11 lists an option's "Excludes:" in memory order; this sorts each such list.
+std::string stableHelp(const std::string& help);
 
 // Subcommands (each parses its own options from the CLI11 app set up in run()).
 int runInfo(const std::vector<std::string>& args, Io io);
@@ -53,6 +68,9 @@ int runExperiment(const std::vector<std::string>& args, Io io);
 int runField(const std::vector<std::string>& args, Io io);
 int runPlayback(const std::vector<std::string>& args, Io io);
 int runMerge(const std::vector<std::string>& args, Io io);
+int runManual(const std::vector<std::string>& args, Io io);      // "man": roff pages (manual_pages.cpp)
+int runCompletion(const std::vector<std::string>& args, Io io);  // "completion": bash (completion.cpp)
+std::string completionScript();
 
 // The options of commands that open a dataset (--format, --spacing, ...), bound to one struct.
 // The load option table's flags (--format, --spacing, ...: dataset/load_option_table.h).

@@ -7,6 +7,7 @@
 #include "dataset/load.h"
 #include "dataset/load_option_table.h"
 #include "parse.h"
+#include "progress.h"
 #include "util/errors.h"
 
 namespace hl::cli {
@@ -45,15 +46,13 @@ int runConvert(const std::vector<std::string>& args, Io io) {
   try {
     const Dataset ds = flags.load(src, io);
     reportStaleRemoved("convert", dst, io);
-    const JobContext ctx(io.cancel, [&](double f, std::string_view) {
-      if (!quiet) io.err << "\rconvert: " << static_cast<int>(f * 100) << " %" << std::flush;
-    });
-    convertToNative(ds, dst, force, ctx);
-    if (!quiet) io.err << "\n";
+    Progress progress("convert", io, quiet);
+    convertToNative(ds, dst, force, JobContext(io.cancel, progress.fn()));
+    progress.done();
     io.out << "wrote " << ds.snapshots.size() << " snapshots (" << ds.format << ") to " << dst << "\n";
     return kExitOk;
   } catch (const Cancelled&) {
-    io.err << "\ninterrupted: nothing written to " << dst << "\n";
+    io.err << "interrupted: nothing written to " << dst << "\n";
     return kExitInterrupted;
   } catch (...) {
     return reportException(app.get_name(), io);

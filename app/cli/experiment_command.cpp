@@ -8,11 +8,14 @@
 #include <mutex>
 #include <ostream>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
 #include "experiments/experiment_options.h"
 #include "experiments/experiments.h"
 #include "jobs/parallel.h"
 #include "parse.h"
+#include "progress.h"
 #include "util/atomic_file.h"
 #include "util/journal.h"
 
@@ -23,6 +26,16 @@ namespace {
 void listExperiments(std::ostream& o) {
   o << "usage: hominglab-cli experiment NAME [options] --out DIR   (NAME --help for its options)\n\nexperiments:\n";
   for (const auto& e : experiments()) o << "  " << e.name << "  " << e.summary << "\n";
+}
+
+// --json: what was written and the result file's own JSON, on stdout.
+std::string resultJson(const std::string& name, const std::string& out_dir, const ExperimentOutput& out) {
+  nlohmann::json files = nlohmann::json::array(), result = nullptr;
+  for (const auto& f : out.files) {
+    files.push_back(f.name);
+    if (f.name == name + ".json") result = nlohmann::json::parse(f.content);
+  }
+  return nlohmann::json{{"experiment", name}, {"out", out_dir}, {"files", files}, {"result", result}}.dump(1) + "\n";
 }
 
 }  // namespace
@@ -48,7 +61,7 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
   app.name(args[0] + " " + name);
   std::string out_dir;
   int threads = 0;
-  bool quiet = false;
+  bool quiet = false, json = false;
   std::deque<std::string> values;  // stable addresses for CLI11's bindings
   std::deque<bool> flags;
   for (const auto& [spec, value] : e->options) {
@@ -72,6 +85,7 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
       ->capture_default_str()
       ->check(CLI::Range(0, 4096));  // the bound the option tables use: a short message
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
+  app.add_flag("--json", json, "print what was written and the result's JSON file instead of the summary table");
   std::string shard_text;
   bool restart = false;
   if (e->byUnits()) {
@@ -91,13 +105,15 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
     size_t vi = 0, fi = 0;
     for (const auto& [spec, value] : e->options)
       a.values[spec->key] = spec->kind == OptionKind::Flag ? (flags[fi++] ? "true" : "false") : values[vi++];
-    const JobContext ctx(io.cancel, percentProgress(name, io.err, quiet));
+    Progress progress(name, io, quiet);
+    const JobContext ctx(io.cancel, progress.fn());
     if (!e->byUnits()) {
       const ExperimentOutput out = runExperiment(*e, a, nullptr, ctx);
-      if (!quiet) io.err << "\n";
+      progress.done();
       ctx.throwIfCancelled();
       writeExperimentOutput(out_dir, out);
-      io.out << out.summary << "wrote " << out.files.size() << " files to " << out_dir << "\n";
+      io.out << (json ? resultJson(name, out_dir, out)
+                      : out.summary + "wrote " + std::to_string(out.files.size()) + " files to " + out_dir + "\n");
       return kExitOk;
     }
     int shard = 0, shards = 1;
@@ -117,26 +133,35 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
              << journal_path.string() << ")\n";
     if (shards > 1) {
       const std::string text = runExperimentShard(*e, a, shard, shards, &journal, ctx);
-      if (!quiet) io.err << "\n";
+      progress.done();
       const std::filesystem::path file = std::filesystem::path(out_dir) / (stem + ".json");
       writeFileAtomic(file, text);
       journal.remove();
-      io.out << "wrote shard " << shard + 1 << "/" << shards << " to " << file.string()
-             << "; join all shards with: hominglab-cli merge --out DIR SHARD_FILES...\n";
+      if (json)
+        io.out << nlohmann::json{{"experiment", name},
+                                 {"shard", shard + 1},
+                                 {"shards", shards},
+                                 {"file", file.string()}}
+                      .dump(1)
+               << "\n";
+      else
+        io.out << "wrote shard " << shard + 1 << "/" << shards << " to " << file.string()
+               << "; join all shards with: hominglab-cli merge --out DIR SHARD_FILES...\n";
       return kExitOk;
     }
     const ExperimentOutput out = runExperiment(*e, a, &journal, ctx);
-    if (!quiet) io.err << "\n";
+    progress.done();
     writeExperimentOutput(out_dir, out);
     journal.remove();
-    io.out << out.summary << "wrote " << out.files.size() << " files to " << out_dir << "\n";
+    io.out << (json ? resultJson(name, out_dir, out)
+                    : out.summary + "wrote " + std::to_string(out.files.size()) + " files to " + out_dir + "\n");
     return kExitOk;
   } catch (const Cancelled&) {
     if (e->byUnits())
-      io.err << "\ninterrupted: no results written to " << out_dir
+      io.err << "interrupted: no results written to " << out_dir
              << "; finished trials are journalled there, rerun the same command to resume\n";
     else
-      io.err << "\ninterrupted: nothing written to " << out_dir << "\n";
+      io.err << "interrupted: nothing written to " << out_dir << "\n";
     return kExitInterrupted;
   } catch (...) {
     return reportException(app.get_name(), io);

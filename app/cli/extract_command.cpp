@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
 #include "dataset/load.h"
 #include "feature_flags.h"
@@ -17,6 +19,7 @@
 #include "jobs/parallel.h"
 #include "jobs/timing.h"
 #include "parse.h"
+#include "progress.h"
 
 namespace hl::cli {
 
@@ -24,39 +27,33 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// "\rextract: 45 % 77/170 snapshots, 23.1/s" on stderr, at most ten times a second.
-class ProgressLine {
+// Counts finished snapshots and reports them with their rate: "45 % (77/170 snapshots, 23.1/s)".
+class SnapshotCounter {
  public:
-  ProgressLine(std::ostream& err, int total, bool quiet) : err_(err), total_(total), quiet_(quiet) {}
+  SnapshotCounter(Io io, int total, bool quiet)
+      : progress_("extract", io, quiet), report_(progress_.fn()), total_(total) {}
   void step() {
     std::lock_guard lock(mutex_);
     ++done_;
-    if (quiet_) return;
     const double t = secondsSince(start_);
-    if (done_ < total_ && t - last_ < 0.1) return;
-    last_ = t;
-    std::ostringstream line;
-    line << "\rextract: " << 100 * done_ / total_ << " % " << done_ << "/" << total_ << " snapshots, " << std::fixed
-         << std::setprecision(1) << (t > 0 ? done_ / t : 0.0) << "/s   ";
-    err_ << line.str() << std::flush;
+    std::ostringstream what;
+    what << done_ << "/" << total_ << " snapshots, " << std::fixed << std::setprecision(1) << (t > 0 ? done_ / t : 0.0)
+         << "/s";
+    report_(static_cast<double>(done_) / total_, what.str());
   }
-  void finish() {
-    std::lock_guard lock(mutex_);
-    if (!quiet_ && done_ > 0) err_ << "\n";
-  }
+  void finish() { progress_.done(); }
   int done() {
     std::lock_guard lock(mutex_);
     return done_;
   }
 
  private:
-  std::ostream& err_;
+  Progress progress_;
+  const ProgressFn report_;
   const int total_;
-  const bool quiet_;
   const Clock::time_point start_ = Clock::now();
   std::mutex mutex_;
   int done_ = 0;
-  double last_ = -1.0;
 };
 
 std::vector<int> chosenViews(const Dataset& ds, const std::string& name) {
@@ -79,7 +76,7 @@ int runExtract(const std::vector<std::string>& args, Io io) {
   app.name(args.empty() ? "extract" : args[0]);
   std::string dataset;
   int threads = 0;
-  bool quiet = false, digest = false;
+  bool quiet = false, digest = false, json = false;
   LoadFlags load;
   FeatureFlags features;
   app.add_option("DATASET", dataset, "dataset folder")->required();
@@ -88,12 +85,13 @@ int runExtract(const std::vector<std::string>& args, Io io) {
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
   app.add_flag("--digest", digest, "also print a hash of all feature sets, in dataset order");
+  app.add_flag("--json", json, "print the counts (and the digest) as one JSON object");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   addLoadOptions(app, load);
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
   const Clock::time_point t0 = Clock::now();
-  std::unique_ptr<ProgressLine> progress;
+  std::unique_ptr<SnapshotCounter> progress;
   std::unique_ptr<FeatureCache> cache;
   try {
     features.flags.apply();
@@ -108,7 +106,7 @@ int runExtract(const std::vector<std::string>& args, Io io) {
     // One slot per (snapshot, view), each written by one work item: the order is the dataset's.
     std::vector<std::uint64_t> digests(static_cast<size_t>(n) * per);
     std::vector<std::int64_t> counts(digests.size());
-    progress = std::make_unique<ProgressLine>(io.err, n, quiet);
+    progress = std::make_unique<SnapshotCounter>(io, n, quiet);
     const JobContext ctx(io.cancel, {});
     parallelFor(n, threads, [&](int i) {
       ctx.throwIfCancelled();
@@ -131,14 +129,28 @@ int runExtract(const std::vector<std::string>& args, Io io) {
     for (std::int64_t c : counts) total += c;
     const std::int64_t computed = static_cast<std::int64_t>(counts.size());
     const FeatureCache::Stats s = cache ? cache->stats() : FeatureCache::Stats{0, computed, 0, 0};
-    io.out << "snapshots: " << n << "\nviews: " << counts.size() << "\nfeatures: " << total << "\nhits: " << s.hits
-           << "\nmisses: " << s.misses << "\nseconds: " << std::fixed << std::setprecision(2) << secondsSince(t0)
-           << "\ncache: " << (cache ? cache->path() : std::string("none")) << "\n";
+    std::string digest_hex;
     if (digest) {
       Fnv1a64 all;
       for (std::uint64_t d : digests) all.addU64(d);
-      io.out << "digest: " << all.hex() << "\n";
+      digest_hex = all.hex();
     }
+    if (json) {
+      nlohmann::json j{{"snapshots", n},
+                       {"views", counts.size()},
+                       {"features", total},
+                       {"hits", s.hits},
+                       {"misses", s.misses},
+                       {"seconds", secondsSince(t0)},
+                       {"cache", cache ? nlohmann::json(cache->path()) : nlohmann::json(nullptr)}};
+      if (digest) j["digest"] = digest_hex;
+      io.out << j.dump(1) << "\n";
+      return kExitOk;
+    }
+    io.out << "snapshots: " << n << "\nviews: " << counts.size() << "\nfeatures: " << total << "\nhits: " << s.hits
+           << "\nmisses: " << s.misses << "\nseconds: " << std::fixed << std::setprecision(2) << secondsSince(t0)
+           << "\ncache: " << (cache ? cache->path() : std::string("none")) << "\n";
+    if (digest) io.out << "digest: " << digest_hex << "\n";
     return kExitOk;
   } catch (const Cancelled&) {
     if (progress) progress->finish();

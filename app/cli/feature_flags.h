@@ -18,8 +18,8 @@
 #include "features/extractor.h"
 #include "features/feature_cache.h"
 #include "features/matcher.h"
-#include "pipeline/pair_matching.h"
 #include "option_flags.h"
+#include "pipeline/pair_matching.h"
 
 namespace CLI {
 class App;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/pair_matching.h"
 #include "jobs/progress.h"
+#include "pipeline/pair_matching.h"
 
 namespace hl::cli {
 

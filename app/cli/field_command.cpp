@@ -20,6 +20,7 @@
 #include "homing/registry.h"
 #include "jobs/parallel.h"
 #include "parse.h"
+#include "progress.h"
 #include "snapshot_lookup.h"
 
 namespace hl::cli {
@@ -50,15 +51,17 @@ int runField(const std::vector<std::string>& args, Io io) {
       "(same name, .json); prints the summary table. Finished pairs are journalled in OUT.journal: a killed run\n"
       "rerun with the same arguments resumes there; the journal is removed once the outputs are written."};
   app.name(args.empty() ? "field" : args[0]);
-  std::string dataset, home_text, preset, out = "field.csv", plot;
+  std::string dataset, home_text, preset, out, plot;
   bool json = false, quiet = false, restart = false;
   LoadFlags load;
   FeatureFlags features;
   app.add_option("DATASET", dataset, "grid dataset folder")->required();
   app.add_option("--home", home_text, "home snapshot id, a comma-separated list, or all (every grid cell)")->required();
   app.add_option("--preset", preset, presetHelp());
-  app.add_option("--out,-o", out, "CSV of the rows (one per home, cell and method); the JSON summary goes next to it")
-      ->capture_default_str();
+  app.add_option("--out,-o", out,
+                 "CSV of the rows (one per home, cell and method), for example field.csv; the JSON summary goes next to "
+                 "it")
+      ->required();
   app.add_option("--plot", plot,
                  "quiver plot FILE.svg (and FILE.png) per home and method; with more than one of either, named\n"
                  "FILE-HOME-METHOD.svg/.png");
@@ -94,9 +97,10 @@ int runField(const std::vector<std::string>& args, Io io) {
     if (run->resumed() > 0 && !quiet)
       io.err << "field: resuming, " << run->resumed() << " pairs already done (" << run->journalPath().string()
              << ")\n";
-    const FieldResult res = run->run(cache.get(), JobContext(io.cancel, percentProgress("field", io.err, quiet)));
+    Progress progress("field", io, quiet);
+    const FieldResult res = run->run(cache.get(), JobContext(io.cancel, progress.fn()));
+    progress.done();
     if (!quiet) {
-      io.err << "\n";
       if (cache)
         io.err << "field: " << res.extracted << " views' features extracted, the others from " << cache->path() << "\n";
     }
@@ -114,7 +118,7 @@ int runField(const std::vector<std::string>& args, Io io) {
     }
     return kExitOk;
   } catch (const Cancelled&) {
-    io.err << "\ninterrupted: no results written; finished pairs are journalled in "
+    io.err << "interrupted: no results written; finished pairs are journalled in "
            << (run ? run->journalPath().string() : out + ".journal") << ", rerun the same command to resume\n";
     return kExitInterrupted;
   } catch (...) {

@@ -5,6 +5,8 @@
 #include <ostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
 #include "dataset/load.h"
 #include "geometry/angles.h"
@@ -84,6 +86,69 @@ void printTable(const Dataset& ds, std::ostream& o) {
   }
 }
 
+// The same description as JSON (--json): numbers in the files' units (m, deg), absent values null.
+nlohmann::json infoJson(const Dataset& ds, bool table) {
+  using nlohmann::json;
+  json views = json::array();
+  for (const auto& v : ds.views) {
+    const auto s = v.imageSize();
+    json j{{"name", v.name},
+           {"kind", toString(v.kind)},
+           {"width", s.width},
+           {"height", s.height},
+           {"depth", depthText(v)}};
+    if (v.kind == ViewKind::StereoStrip) j["sub_images"] = v.strip.sub_images.size();
+    views.push_back(j);
+  }
+  json sets = json::object();
+  int gt = 0, imu = 0, compass = 0, sonar = 0;
+  for (const auto& s : ds.snapshots) {
+    sets[s.set] = sets.value(s.set, 0) + 1;
+    gt += s.ground_truth.has_value();
+    imu += s.imu.has_value();
+    compass += s.compass.has_value();
+    sonar += s.sonar.has_value();
+  }
+  json j{{"dataset", ds.name},
+         {"folder", ds.root.string()},
+         {"format", ds.format},
+         {"format_version", ds.format_version},
+         {"about", ds.description},
+         {"views", views},
+         {"grid", nullptr},
+         {"snapshots", ds.snapshots.size()},
+         {"sets", sets},
+         {"sensors", {{"ground_truth", gt}, {"imu", imu}, {"compass", compass}, {"sonar", sonar}}},
+         {"warnings", ds.warnings}};
+  if (ds.grid)
+    j["grid"] = {{"nx", ds.grid->nx},
+                 {"ny", ds.grid->ny},
+                 {"spacing_m", {ds.grid->spacing.x(), ds.grid->spacing.y()}},
+                 {"origin_m", {ds.grid->origin.x(), ds.grid->origin.y()}}};
+  if (table) {
+    json rows = json::array();
+    for (const auto& s : ds.snapshots) {
+      json r{{"id", s.id},           {"set", s.set},           {"x_m", nullptr},
+             {"y_m", nullptr},       {"heading_deg", nullptr}, {"roll_deg", nullptr},
+             {"pitch_deg", nullptr}, {"compass_deg", nullptr}, {"sonar_m", nullptr}};
+      if (const auto& g = s.ground_truth) {
+        r["x_m"] = g->x;
+        r["y_m"] = g->y;
+        r["heading_deg"] = rad2deg(g->heading);
+      }
+      if (s.imu) {
+        r["roll_deg"] = rad2deg(s.imu->roll);
+        r["pitch_deg"] = rad2deg(s.imu->pitch);
+      }
+      if (s.compass) r["compass_deg"] = rad2deg(*s.compass);
+      if (s.sonar) r["sonar_m"] = *s.sonar;
+      rows.push_back(r);
+    }
+    j["table"] = rows;
+  }
+  return j;
+}
+
 }  // namespace
 
 int runInfo(const std::vector<std::string>& args, Io io) {
@@ -93,11 +158,12 @@ int runInfo(const std::vector<std::string>& args, Io io) {
   app.name(args.empty() ? "info" : args[0]);
   std::string path;
   LoadFlags flags;
-  bool quick = false, table = false;
+  bool quick = false, table = false, json = false;
   app.add_option("DATASET", path, "dataset folder")->required();
   addLoadOptions(app, flags);
   app.add_flag("--quick", quick, "check files and headers only, do not decode every image");
   app.add_flag("--table", table, "also print one row per snapshot (pose, IMU, compass, nearest sonar)");
+  app.add_flag("--json", json, "print the description and the validation as one JSON object");
   if (auto rc = parseArgs(app, args, io)) return *rc;
 
   Dataset ds;
@@ -106,10 +172,15 @@ int runInfo(const std::vector<std::string>& args, Io io) {
   } catch (...) {
     return reportException(app.get_name(), io);
   }
-  printSummary(ds, io.out);
-  if (table) printTable(ds, io.out);
+  if (!json) {
+    printSummary(ds, io.out);
+    if (table) printTable(ds, io.out);
+  }
   if (quick) {
-    io.out << "valid     files and headers checked (--quick: images not decoded)\n";
+    if (json)
+      io.out << infoJson(ds, table).dump(1) << "\n";
+    else
+      io.out << "valid     files and headers checked (--quick: images not decoded)\n";
     return kExitOk;
   }
   ValidationReport r;
@@ -118,6 +189,14 @@ int runInfo(const std::vector<std::string>& args, Io io) {
   } catch (const Cancelled&) {
     io.err << "interrupted\n";
     return kExitInterrupted;
+  }
+  if (json) {
+    nlohmann::json j = infoJson(ds, table);
+    j["valid"] = r.ok();
+    j["errors"] = r.errors;
+    j["images_checked"] = r.images_checked;
+    io.out << j.dump(1) << "\n";
+    return r.ok() ? kExitOk : kExitBadInput;
   }
   if (!r.ok()) {
     io.out << "invalid   " << r.errors.size() << " problem(s):\n";

@@ -58,7 +58,7 @@ int runMatch(const std::vector<std::string>& args, Io io) {
       "current view with a line per match (green kept, yellow kept without depth, red geometric outlier)."};
   app.name(args.empty() ? "match" : args[0]);
   std::string dataset, home_id, current_id, out, draw;
-  bool all_lines = false;
+  bool all_lines = false, json = false;
   LoadFlags load;
   FeatureFlags features;
   app.add_option("DATASET", dataset, "dataset folder")->required();
@@ -67,6 +67,7 @@ int runMatch(const std::vector<std::string>& args, Io io) {
   app.add_option("--out", out, "write the matches as JSON to this file");
   app.add_option("--draw", draw, "write the picture to this PNG file");
   app.add_flag("--draw-rejected", all_lines, "also draw ratio-test and mutual-check rejects");
+  app.add_flag("--json", json, "print the JSON that --out writes (every candidate) instead of the counts");
   addLoadOptions(app, load);
   addFeatureOptions(app, features, true);
   if (auto rc = parseArgs(app, args, io)) return *rc;
@@ -81,23 +82,28 @@ int runMatch(const std::vector<std::string>& args, Io io) {
     const Snapshot& home = findSnapshot(ds, home_id, "--home");
     const Snapshot& current = findSnapshot(ds, current_id, "--current");
     auto cache = openCache(features);
+    const JobContext ctx(io.cancel, {});
+    ctx.throwIfCancelled();
     const PairMatches pair = matchSnapshots(ds, home, current, features.options(), cache.get());
+    ctx.throwIfCancelled();  // after the work, before any output: an interruption writes nothing
     std::optional<MatchGrades> grades;
     if (home.ground_truth && current.ground_truth && pair.home_view.spec.has_depth())
       grades = gradeMatches(pair, *home.ground_truth, *current.ground_truth);
 
     std::map<std::string, int> counts;
     for (const Match& m : pair.result.matches) ++counts[toString(m.status)];
-    io.out << "home " << home_id << ": " << pair.home.size() << " features, current " << current_id << ": "
-           << pair.current.size() << " features (" << features.extractor.name << ", " << features.match.matcher
-           << ")\n";
-    for (const auto& [status, n] : counts) io.out << "  " << status << " " << n << "\n";
-    if (grades)
-      io.out << "  correct by ground truth: " << grades->correct << " of " << grades->correct + grades->wrong
-             << " graded kept matches (" << grades->ungraded << " without home depth)\n";
-    io.out << "  time: extract " << pair.extract_seconds * 1000 << " ms, match " << pair.match_seconds * 1000
-           << " ms\n";
-    if (!out.empty()) {
+    if (!json) {
+      io.out << "home " << home_id << ": " << pair.home.size() << " features, current " << current_id << ": "
+             << pair.current.size() << " features (" << features.extractor.name << ", " << features.match.matcher
+             << ")\n";
+      for (const auto& [status, n] : counts) io.out << "  " << status << " " << n << "\n";
+      if (grades)
+        io.out << "  correct by ground truth: " << grades->correct << " of " << grades->correct + grades->wrong
+               << " graded kept matches (" << grades->ungraded << " without home depth)\n";
+      io.out << "  time: extract " << pair.extract_seconds * 1000 << " ms, match " << pair.match_seconds * 1000
+             << " ms\n";
+    }
+    if (!out.empty() || json) {
       nlohmann::json j{{"program", std::string("hominglab-cli ") + kVersion},
                        {"dataset", ds.root.string()},
                        {"home", home_id},
@@ -107,8 +113,10 @@ int runMatch(const std::vector<std::string>& args, Io io) {
                        {"home_features", pair.home.size()},
                        {"current_features", pair.current.size()},
                        {"kept", pair.result.kept()},
+                       {"counts", counts},
                        {"matches", pairJson(pair, grades)}};
-      writeOutput(out, j.dump(1) + "\n");
+      if (!out.empty()) writeOutput(out, j.dump(1) + "\n");
+      if (json) io.out << j.dump(1) << "\n";
     }
     if (!draw.empty()) {
       MatchDrawing style;

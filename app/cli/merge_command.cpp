@@ -38,9 +38,14 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 int mergeExperiments(const std::vector<std::string>& files, const std::string& out_dir, Io io) {
+  const JobContext ctx(io.cancel, {});
   std::vector<std::pair<std::string, std::string>> texts;
-  for (const auto& f : files) texts.emplace_back(f, readFile(f));
+  for (const auto& f : files) {
+    ctx.throwIfCancelled();
+    texts.emplace_back(f, readFile(f));
+  }
   const ExperimentOutput out = mergeExperimentShards(texts);
+  ctx.throwIfCancelled();  // the last point where an interruption leaves nothing written
   writeExperimentOutput(out_dir, out);
   io.out << out.summary << "merged " << files.size() << " shards; wrote " << out.files.size() << " files to " << out_dir
          << "\n";
@@ -108,9 +113,11 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
     for (const auto& f : files)
       if (pathWithin(std::filesystem::path(out_dir) / name, f))
         throw std::invalid_argument("--out " + out_dir + ": the merged " + name + " would replace the shard " + f);
+  const JobContext ctx(io.cancel, {});
   std::vector<FieldRow> rows;
   std::map<long long, std::string> pair_file;
   for (const auto& f : files) {
+    ctx.throwIfCancelled();
     std::set<long long> pairs_here;
     for (FieldRow& r : parseFieldRowsCsv(readFile(f), f)) {
       pairs_here.insert(r.pair);
@@ -136,18 +143,31 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
                                     " cells; a shard is missing");
   }
   const auto sums = summarizeField(rows, ds, rr);
-  std::filesystem::create_directories(out_dir);
-  const std::filesystem::path dir(out_dir);
-  writeFileAtomic(dir / "field.csv", fieldRowsCsv(rows));
-  writeFileAtomic(dir / "field.json", fieldJson(sums, ds, "{\"merged_shards\": " + std::to_string(files.size()) + "}"));
-  int plots = 0;
+  // Every output is made before the first is written: an interruption until then leaves nothing.
+  struct Plot {
+    std::string stem, svg;
+    cv::Mat png;
+  };
+  std::vector<Plot> plot_files;
   if (plot)
     for (const auto& s : sums) {
-      const std::string stem = "field-" + safeName(s.home) + "-" + safeName(s.method);
-      writeFileAtomic(dir / (stem + ".svg"), fieldQuiverSvg(rows, ds, s.home, s.method, rr));
-      writePng(dir / (stem + ".png"), fieldQuiverImage(rows, ds, s.home, s.method, 40, rr));
-      plots += 2;
+      ctx.throwIfCancelled();
+      plot_files.push_back({"field-" + safeName(s.home) + "-" + safeName(s.method),
+                            fieldQuiverSvg(rows, ds, s.home, s.method, rr),
+                            fieldQuiverImage(rows, ds, s.home, s.method, 40, rr)});
     }
+  const std::string csv = fieldRowsCsv(rows);
+  const std::string json = fieldJson(sums, ds, "{\"merged_shards\": " + std::to_string(files.size()) + "}");
+  ctx.throwIfCancelled();
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  writeFileAtomic(dir / "field.csv", csv);
+  writeFileAtomic(dir / "field.json", json);
+  for (const Plot& p : plot_files) {
+    writeFileAtomic(dir / (p.stem + ".svg"), p.svg);
+    writePng(dir / (p.stem + ".png"), p.png);
+  }
+  const size_t plots = 2 * plot_files.size();
   io.out << fieldTable(sums) << "merged " << files.size() << " shards (" << rows.size() << " rows); wrote " << 2 + plots
          << " files to " << out_dir << "\n";
   return kExitOk;

@@ -36,7 +36,7 @@ int reportException(const std::string& command, Io io) {
   try {
     throw;
   } catch (const Cancelled&) {
-    io.err << "\ninterrupted\n";
+    io.err << "interrupted\n";
     return kExitInterrupted;
   } catch (const DatasetError& e) {
     io.err << "invalid: " << e.what() << "\n";
@@ -89,22 +89,6 @@ std::pair<int, int> parseShard(const std::string& text, const std::string& optio
   if (!k || !n || *n < 1 || *k < 1 || *k > *n || *n > 1000000)
     throw CLI::ValidationError(option, "'" + text + "' is not K/N with 1 <= K <= N (e.g. 3/8)");
   return {static_cast<int>(*k), static_cast<int>(*n)};
-}
-
-ProgressFn percentProgress(const std::string& label, std::ostream& err, bool quiet) {
-  if (quiet) return nullptr;
-  struct State {
-    std::mutex mutex;
-    int last_percent = -1;
-  };
-  auto state = std::make_shared<State>();
-  return [state, label, &err](double f, std::string_view what) {
-    std::lock_guard<std::mutex> lock(state->mutex);
-    const int percent = static_cast<int>(f * 100);
-    if (percent == state->last_percent) return;
-    state->last_percent = percent;
-    err << "\r" << label << ": " << percent << " % (" << what << ")      " << std::flush;
-  };
 }
 
 std::vector<std::string> splitList(const std::string& text) {

@@ -28,9 +28,6 @@ void reportStaleRemoved(const std::string& command, const std::string& target, I
 
 // "3x4" -> {3, 4}; "1.5,2" -> {1.5, 2}. Throw CLI::ValidationError with the option's name.
 std::pair<int, int> parseSize(const std::string& text, const std::string& option);
-// A progress callback printing "\rLABEL: P % (what)" to `err` when the whole percentage
-// changes; thread-safe (jobs report from workers); silent when `quiet`.
-ProgressFn percentProgress(const std::string& label, std::ostream& err, bool quiet);
 
 // "3/8" -> {3, 8}: shard K (1-based) of N. Throws CLI::ValidationError naming the option.
 std::pair<int, int> parseShard(const std::string& text, const std::string& option);

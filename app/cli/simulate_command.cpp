@@ -9,6 +9,7 @@
 #include "jobs/parallel.h"
 #include "option_flags.h"
 #include "parse.h"
+#include "progress.h"
 #include "sim/simulate_dataset.h"
 #include "sim/simulation_options.h"
 
@@ -67,19 +68,14 @@ int runSimulate(const std::vector<std::string>& args, Io io) {
       r.route.push_back(parsePoseSpec(route[k], "--route", "r_" + std::to_string(k)));
     for (size_t k = 0; k < poses.size(); ++k)
       r.poses.push_back(parsePoseSpec(poses[k], "--pose", "p_" + std::to_string(k)));
-    const auto t0 = std::chrono::steady_clock::now();
-    const JobContext ctx(io.cancel, [&](double, std::string_view what) {
-      if (quiet) return;
-      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      io.err << "\rsimulate: " << what << ", " << static_cast<int>(secs) << " s" << std::flush;
-    });
+    Progress progress("simulate", io, quiet);
     reportStaleRemoved("simulate", out, io);
-    const size_t n = simulateDataset(r, out, force, ctx);
-    if (!quiet) io.err << "\n";
+    const size_t n = simulateDataset(r, out, force, JobContext(io.cancel, progress.fn()));
+    progress.done();
     io.out << "wrote " << n << " snapshots to " << out << "\n";
     return kExitOk;
   } catch (const Cancelled&) {
-    io.err << "\ninterrupted: nothing written to " << out << "\n";
+    io.err << "interrupted: nothing written to " << out << "\n";
     return kExitInterrupted;
   } catch (...) {
     return reportException(app.get_name(), io);

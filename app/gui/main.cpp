@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("HomingLab");
   QApplication::setApplicationVersion(hl::kVersion);
   QApplication::setWindowIcon(appIcon());
+  QGuiApplication::setDesktopFileName("hominglab");  // share/applications/hominglab.desktop: the shell's icon and name
 
   hl::gui::MainWindowOptions options;
   // Screenshots are reproducible: a throw-away settings file (no saved layout, no recent list

@@ -1,4 +1,5 @@
 hominglab_add_test(cli_test SOURCES cli_test.cpp ../dataset/dataset_fixtures.cpp DEPS hl_testing_cli hl_dataset)
+hominglab_add_test(cli_conventions_test SOURCES conventions_test.cpp DEPS hl_testing_cli nlohmann_json::nlohmann_json)
 target_include_directories(cli_test PRIVATE ${HOMINGLAB_SOURCE_ROOT}/tests/dataset)
 
 # The bundled samples must be exactly what datasets/regenerate.sh produces.

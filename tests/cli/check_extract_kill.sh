@@ -19,7 +19,7 @@ interrupt() {
   pid=$!
   done_count=0
   for _ in $(seq 1 1000); do
-    done_count=$(tr '\r' '\n' <"$tmp/$3.err" | sed -n 's/.* \([0-9]*\)\/[0-9]* snapshots.*/\1/p' | tail -1)
+    done_count=$(tr '\r' '\n' <"$tmp/$3.err" | sed -n 's/.*[ (]\([0-9]*\)\/[0-9]* snapshots.*/\1/p' | tail -1)
     [ "${done_count:-0}" -ge "$2" ] && break
     kill -0 "$pid" 2>/dev/null || break
     sleep 0.02

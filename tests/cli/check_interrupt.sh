@@ -40,3 +40,18 @@ left=$(ls -A "$tmp" | grep partial)
 if ls -A "$tmp" | grep -q partial; then echo "the next run kept $left"; exit 1; fi
 grep -q "removed $tmp/$left, left by an interrupted run" "$tmp/err" || { echo "no message about $left"; cat "$tmp/err"; exit 1; }
 echo "ok: kill -9 debris $left removed by the next run"
+
+# A second signal while the first is honoured exits at once. Both are delivered together
+# (the process is stopped while they are sent), so the second always finds the first at work.
+rm -rf "$tmp/ds"
+start
+kill -STOP "$pid"
+kill -INT "$pid"
+kill -TERM "$pid"
+kill -CONT "$pid"
+wait "$pid"
+rc=$?
+if [ "$rc" -ne 130 ] && [ "$rc" -ne 143 ]; then echo "two signals: expected exit 130 or 143, got $rc"; cat "$tmp/err"; exit 1; fi
+grep -q "interrupted again, exiting now" "$tmp/err" || { echo "two signals: no 'interrupted again' message"; cat "$tmp/err"; exit 1; }
+[ -e "$tmp/ds" ] && { echo "two signals: left a dataset"; exit 1; }
+echo "ok: a second signal exits at once ($rc)"

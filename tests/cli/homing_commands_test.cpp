@@ -110,7 +110,7 @@ TEST(MethodsCommand, PrintsTheMethodTable) {
   // known ones; so is a list that names nothing.
   const std::vector<std::vector<std::string>> unknown = {
       {"home", lab(), "--home", "home", "--current", "g_0_1", "--method", "hsv,warping", "--no-cache"},
-      {"field", lab(), "--home", "home", "--method", "hsv,warping", "--no-cache"}};
+      {"field", lab(), "--home", "home", "--method", "hsv,warping", "--no-cache", "--out", "f.csv"}};
   for (const auto& args : unknown) {
     r = cli(args);
     EXPECT_EQ(r.code, 2) << args[0];

@@ -6,11 +6,11 @@
 
 namespace hl::test {
 
-CliResult runCli(std::vector<std::string> args, const CancelFlag* cancel) {
+CliResult runCli(std::vector<std::string> args, const CancelFlag* cancel, bool terminal) {
   args.insert(args.begin(), "hominglab-cli");
   std::ostringstream out, err;
   CliResult r;
-  r.code = cli::run(args, {out, err, cancel});
+  r.code = cli::run(args, {out, err, cancel, terminal});
   r.out = out.str();
   r.err = err.str();
   return r;

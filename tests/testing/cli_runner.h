@@ -16,7 +16,8 @@ struct CliResult {
   std::string out, err;
 };
 
-// `args` without the program name; `cancel` interrupts the command when set.
-CliResult runCli(std::vector<std::string> args, const CancelFlag* cancel = nullptr);
+// `args` without the program name; `cancel` interrupts the command when set; `terminal`: the
+// command's stderr is treated as a terminal (progress redrawn in place).
+CliResult runCli(std::vector<std::string> args, const CancelFlag* cancel = nullptr, bool terminal = false);
 
 }  // namespace hl::test
