@@ -58,9 +58,10 @@ int runField(const std::vector<std::string>& args, Io io) {
   app.add_option("DATASET", dataset, "grid dataset folder")->required();
   app.add_option("--home", home_text, "home snapshot id, a comma-separated list, or all (every grid cell)")->required();
   app.add_option("--preset", preset, presetHelp());
-  app.add_option("--out,-o", out,
-                 "CSV of the rows (one per home, cell and method), for example field.csv; the JSON summary goes next to "
-                 "it")
+  app.add_option(
+         "--out,-o", out,
+         "CSV of the rows (one per home, cell and method), for example field.csv; the JSON summary goes next to "
+         "it")
       ->required();
   app.add_option("--plot", plot,
                  "quiver plot FILE.svg (and FILE.png) per home and method; with more than one of either, named\n"
