@@ -6,9 +6,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the Python module (a shared object) and shared
+# libraries of users' own link the core's static libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HOMINGLAB_WERROR "Treat warnings as errors" OFF)
 option(HOMINGLAB_BUILD_GUI "Build the Qt6/VTK workbench" ON)
+option(HOMINGLAB_BUILD_PYTHON "Build the Python module hominglab (pybind11)" ON)
 option(HOMINGLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(HOMINGLAB_BUILD_BENCHMARKS "Build Google Benchmark programs (with BUILD_TESTING)" ON)
 # Tests and benchmarks are optional: a package build (./dev.sh package) needs no GoogleTest.
@@ -37,6 +41,9 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/homingla
 
 add_subdirectory(core)
 add_subdirectory(app/cli)
+if(HOMINGLAB_BUILD_PYTHON)
+  add_subdirectory(app/python)
+endif()
 if(HOMINGLAB_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(app/gui)

@@ -21,7 +21,7 @@ PACKAGES=(
   libopencv-dev libeigen3-dev libvtk9-dev libpng-dev libjpeg-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev desktop-file-utils
   libsqlite3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  xvfb xauth libgl1-mesa-dri python3
+  xvfb xauth libgl1-mesa-dri python3 python3-dev pybind11-dev python3-numpy python3-pytest
   clang libclang-rt-14-dev lld
 )
 
@@ -76,7 +76,9 @@ run_tests() {
 
 sanitize() {
   local dir=build-asan
+  # No Python module here: an instrumented module cannot load into Debian's uninstrumented python3.
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOMINGLAB_SANITIZE=ON -DHOMINGLAB_BUILD_GUI=ON \
+    -DHOMINGLAB_BUILD_PYTHON=OFF \
     -DHOMINGLAB_BUILD_BENCHMARKS=OFF -DHOMINGLAB_WERROR=OFF -DHOMINGLAB_DEBUG_INFO=lines \
     -DHOMINGLAB_UNITY_BUILD=${HOMINGLAB_UNITY_BUILD:-OFF} >/dev/null
   cmake --build "$dir" -j "$JOBS"

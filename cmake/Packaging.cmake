@@ -15,6 +15,12 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_COMPRESSION_TYPE gzip)  # xz takes minutes on 2 cores for no gain that matters here
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME hominglab)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+if(TARGET hominglab_python)  # dpkg-shlibdeps cannot see what the module needs from Python
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter)
+  math(EXPR hl_next_minor "${Python_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS
+      "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}~), python3 (<< ${Python_VERSION_MAJOR}.${hl_next_minor}), python3-numpy")
+endif()
 set(CPACK_DEBIAN_RUNTIME_DESCRIPTION
     "Visual homing workbench (Qt6) and batch tool\n Homing vectors from home and current images with the methods of Fang & Lyons, Goedeme\n et al. and the bearing-only methods; vector fields, playback and the papers' experiments.")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME hominglab-dev)

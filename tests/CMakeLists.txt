@@ -28,6 +28,9 @@ endif()
 if(HOMINGLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(HOMINGLAB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 
 # Installation (README "Install"): the installed programs away from the source tree, the CMake

@@ -191,7 +191,7 @@ int runBenchFeatures(const std::vector<std::string>& args, Io io) {
       printSpeed(render(world, simPanoramaSpec(), Pose{}), "panorama", repeats, false, text, pano);
       j["speed"] = {strip, pano};
     }
-    if (json) io.out << j.dump(1) << "\n";
+    if (json) io.out << jsonText(j);
     return kExitOk;
   } catch (...) {
     return reportException(app.get_name(), io);

@@ -180,7 +180,7 @@ int runBenchField(const std::vector<std::string>& args, Io io) {
     r.row("field --no-cache", no_cache, script);
     r.row("field, empty cache", empty, script);
     r.row("field, warm cache", warm, script);
-    if (json) io.out << r.j.dump(1) << "\n";
+    if (json) io.out << jsonText(r.j);
     return kExitOk;
   } catch (...) {
     return reportException(app.get_name(), io);

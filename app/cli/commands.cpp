@@ -107,11 +107,15 @@ std::string stableHelp(const std::string& help) {
   for (std::string line; std::getline(in, line);) {
     const size_t at = line.find(" Excludes: ");
     if (at != std::string::npos) {
-      std::istringstream words(line.substr(at + 11));
+      // The list ends where the description starts (two spaces), if it shares the line.
+      const size_t end = line.find("  ", at + 11);
+      const std::string rest = end == std::string::npos ? "" : line.substr(end);
+      std::istringstream words(line.substr(at + 11, end == std::string::npos ? std::string::npos : end - at - 11));
       std::vector<std::string> names{std::istream_iterator<std::string>(words), {}};
       std::sort(names.begin(), names.end());
       line.resize(at + 10);
       for (const auto& n : names) line += " " + n;
+      line += rest;
     }
     out += line + "\n";
   }

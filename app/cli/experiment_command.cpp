@@ -35,7 +35,7 @@ std::string resultJson(const std::string& name, const std::string& out_dir, cons
     files.push_back(f.name);
     if (f.name == name + ".json") result = nlohmann::json::parse(f.content);
   }
-  return nlohmann::json{{"experiment", name}, {"out", out_dir}, {"files", files}, {"result", result}}.dump(1) + "\n";
+  return jsonText(nlohmann::json{{"experiment", name}, {"out", out_dir}, {"files", files}, {"result", result}});
 }
 
 }  // namespace
@@ -138,12 +138,7 @@ int runExperiment(const std::vector<std::string>& args, Io io) {
       writeFileAtomic(file, text);
       journal.remove();
       if (json)
-        io.out << nlohmann::json{{"experiment", name},
-                                 {"shard", shard + 1},
-                                 {"shards", shards},
-                                 {"file", file.string()}}
-                      .dump(1)
-               << "\n";
+        io.out << jsonText({{"experiment", name}, {"shard", shard + 1}, {"shards", shards}, {"file", file.string()}});
       else
         io.out << "wrote shard " << shard + 1 << "/" << shards << " to " << file.string()
                << "; join all shards with: hominglab-cli merge --out DIR SHARD_FILES...\n";

@@ -144,7 +144,7 @@ int runExtract(const std::vector<std::string>& args, Io io) {
                        {"seconds", secondsSince(t0)},
                        {"cache", cache ? nlohmann::json(cache->path()) : nlohmann::json(nullptr)}};
       if (digest) j["digest"] = digest_hex;
-      io.out << j.dump(1) << "\n";
+      io.out << jsonText(j);
       return kExitOk;
     }
     io.out << "snapshots: " << n << "\nviews: " << counts.size() << "\nfeatures: " << total << "\nhits: " << s.hits

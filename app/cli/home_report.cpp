@@ -153,7 +153,7 @@ int printAllPairs(const Dataset& ds, const std::vector<std::string>& names, cons
                      {"matcher", features.match.key()},
                      {"pairs", pairs},
                      {"rows", rows}};
-    io.out << j.dump(1) << "\n";
+    io.out << jsonText(j);
     return kExitOk;
   }
   io.out << "\n" << pairs << " ordered pairs; errors in degrees as median / mean / max\n";

@@ -178,7 +178,7 @@ int runInfo(const std::vector<std::string>& args, Io io) {
   }
   if (quick) {
     if (json)
-      io.out << infoJson(ds, table).dump(1) << "\n";
+      io.out << jsonText(infoJson(ds, table));
     else
       io.out << "valid     files and headers checked (--quick: images not decoded)\n";
     return kExitOk;
@@ -195,7 +195,7 @@ int runInfo(const std::vector<std::string>& args, Io io) {
     j["valid"] = r.ok();
     j["errors"] = r.errors;
     j["images_checked"] = r.images_checked;
-    io.out << j.dump(1) << "\n";
+    io.out << jsonText(j);
     return r.ok() ? kExitOk : kExitBadInput;
   }
   if (!r.ok()) {

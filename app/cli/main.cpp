@@ -12,13 +12,12 @@ volatile std::sig_atomic_t g_signal = 0;
 extern "C" void onSignal(int s) {
   // A second signal while the first is being honoured exits at once (only async-signal-safe
   // calls here). Its atomic-write temporaries are removed by the next run (removeStaleSiblings).
-  if (g_cancel.load()) {
+  if (g_cancel.exchange(true)) {  // atomic: two threads taking signals at once cannot both pass
     static const char msg[] = "\nhominglab-cli: interrupted again, exiting now\n";
     (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
     _exit(128 + s);
   }
   g_signal = s;
-  g_cancel.store(true);
 }
 }  // namespace
 

@@ -115,8 +115,8 @@ int runMatch(const std::vector<std::string>& args, Io io) {
                        {"kept", pair.result.kept()},
                        {"counts", counts},
                        {"matches", pairJson(pair, grades)}};
-      if (!out.empty()) writeOutput(out, j.dump(1) + "\n");
-      if (json) io.out << j.dump(1) << "\n";
+      if (!out.empty()) writeOutput(out, jsonText(j));
+      if (json) io.out << jsonText(j);
     }
     if (!draw.empty()) {
       MatchDrawing style;

@@ -145,8 +145,7 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
   const auto sums = summarizeField(rows, ds, rr);
   // Every output is made before the first is written: an interruption until then leaves nothing.
   struct Plot {
-    std::string stem, svg;
-    cv::Mat png;
+    std::string stem, svg, png;  // encoded: a big --home all merge holds thousands
   };
   std::vector<Plot> plot_files;
   if (plot)
@@ -154,7 +153,7 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
       ctx.throwIfCancelled();
       plot_files.push_back({"field-" + safeName(s.home) + "-" + safeName(s.method),
                             fieldQuiverSvg(rows, ds, s.home, s.method, rr),
-                            fieldQuiverImage(rows, ds, s.home, s.method, 40, rr)});
+                            encodePng(fieldQuiverImage(rows, ds, s.home, s.method, 40, rr), "quiver plot")});
     }
   const std::string csv = fieldRowsCsv(rows);
   const std::string json = fieldJson(sums, ds, "{\"merged_shards\": " + std::to_string(files.size()) + "}");
@@ -165,7 +164,7 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
   writeFileAtomic(dir / "field.json", json);
   for (const Plot& p : plot_files) {
     writeFileAtomic(dir / (p.stem + ".svg"), p.svg);
-    writePng(dir / (p.stem + ".png"), p.png);
+    writeFileAtomic(dir / (p.stem + ".png"), p.png);
   }
   const size_t plots = 2 * plot_files.size();
   io.out << fieldTable(sums) << "merged " << files.size() << " shards (" << rows.size() << " rows); wrote " << 2 + plots

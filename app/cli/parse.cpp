@@ -1,5 +1,7 @@
 #include "parse.h"
 
+#include <nlohmann/json.hpp>
+
 #include <memory>
 #include <mutex>
 #include <ostream>
@@ -89,6 +91,10 @@ std::pair<int, int> parseShard(const std::string& text, const std::string& optio
   if (!k || !n || *n < 1 || *k < 1 || *k > *n || *n > 1000000)
     throw CLI::ValidationError(option, "'" + text + "' is not K/N with 1 <= K <= N (e.g. 3/8)");
   return {static_cast<int>(*k), static_cast<int>(*n)};
+}
+
+std::string jsonText(const nlohmann::json& j) {
+  return j.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::vector<std::string> splitList(const std::string& text) {

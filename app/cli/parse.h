@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
@@ -21,6 +23,10 @@ std::optional<int> parseArgs(CLI::App& app, const std::vector<std::string>& args
 // Call inside `catch (...)`: prints the exception being handled and returns its exit code:
 // bad input (DatasetError, invalid options, std::invalid_argument) 2, Cancelled 130, else 1.
 int reportException(const std::string& command, Io io);
+
+// JSON text for output, indented by one; bytes that are not UTF-8 (a Latin-1 folder name, a
+// damaged "about" line) become U+FFFD instead of aborting the dump.
+std::string jsonText(const nlohmann::json& j);
 
 // Removes what interrupted runs writing `target` left beside it (partial folders and
 // temporaries of processes that are gone), saying so on stderr.

@@ -24,6 +24,20 @@ using test::runCli;
 
 std::string lab() { return (test::sourceRoot() / "datasets" / "lab-stereo").string(); }
 
+// Each test writes its relative paths (m.json, merged/, man/) into a folder of its own.
+class Conventions : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    previous_ = fs::current_path();
+    fs::current_path(tmp_.path());
+  }
+  void TearDown() override { fs::current_path(previous_); }
+
+ private:
+  test::TempDir tmp_;
+  fs::path previous_;
+};
+
 // The flags a --help text lists (first word of each option line).
 std::set<std::string> flagsOf(const std::string& help) {
   std::set<std::string> flags;
@@ -38,7 +52,7 @@ std::set<std::string> flagsOf(const std::string& help) {
   return flags;
 }
 
-TEST(Conventions, HelpCommandIsTheCommandsOwnHelp) {
+TEST_F(Conventions, HelpCommandIsTheCommandsOwnHelp) {
   for (const auto& c : cli::commandTable()) {
     if (c.name == "help") continue;
     const CliResult a = runCli({"help", c.name}), b = runCli({c.name, "--help"});
@@ -57,7 +71,7 @@ TEST(Conventions, HelpCommandIsTheCommandsOwnHelp) {
   EXPECT_NE(bad.err.find("unknown command 'frobnicate'"), std::string::npos);
 }
 
-TEST(Conventions, EveryCommandThatPrintsResultsHasJson) {
+TEST_F(Conventions, EveryCommandThatPrintsResultsHasJson) {
   const std::vector<std::pair<std::string, std::string>> printing = {
       {"info", ""},     {"match", ""},   {"home", ""},          {"field", ""},
       {"playback", ""}, {"extract", ""}, {"bench", "features"}, {"bench", "field"}};
@@ -71,7 +85,7 @@ TEST(Conventions, EveryCommandThatPrintsResultsHasJson) {
   }
 }
 
-TEST(Conventions, JsonOutputsParseAndAgreeWithTheText) {
+TEST_F(Conventions, JsonOutputsParseAndAgreeWithTheText) {
   const CliResult info = runCli({"info", lab(), "--json", "--table"});
   ASSERT_EQ(info.code, 0) << info.err;
   const auto i = nlohmann::json::parse(info.out);
@@ -107,7 +121,7 @@ TEST(Conventions, JsonOutputsParseAndAgreeWithTheText) {
   for (const auto& row : b.at("floors")) EXPECT_DOUBLE_EQ(row.at("ratio").get<double>(), 1.0);
 }
 
-TEST(Conventions, ProgressIsOneRedrawnLineOnATerminalAndPlainLinesInALog) {
+TEST_F(Conventions, ProgressIsOneRedrawnLineOnATerminalAndPlainLinesInALog) {
   const std::vector<std::string> args = {"field",      lab(),      "--home",
                                          "home",       "--method", "alv",
                                          "--no-cache", "--out",    (fs::current_path() / "f.csv").string()};
@@ -135,7 +149,7 @@ TEST(Conventions, ProgressIsOneRedrawnLineOnATerminalAndPlainLinesInALog) {
             std::string::npos);
 }
 
-TEST(Conventions, CommandsThatWriteResultsNeedOut) {
+TEST_F(Conventions, CommandsThatWriteResultsNeedOut) {
   const CliResult r = runCli({"field", lab(), "--home", "home", "--method", "alv", "--no-cache"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
@@ -145,7 +159,7 @@ TEST(Conventions, CommandsThatWriteResultsNeedOut) {
   EXPECT_NE(cli::commandHelp("experiment", "bon-fields").find("--out TEXT REQUIRED"), std::string::npos);
 }
 
-TEST(Conventions, AnInterruptedMatchOrMergeWritesNothing) {
+TEST_F(Conventions, AnInterruptedMatchOrMergeWritesNothing) {
   const CancelFlag cancelled{true};
   const CliResult m = runCli(
       {"match", lab(), "--home", "home", "--current", "g_0_0", "--no-cache", "--out", "m.json", "--draw", "m.png"},
@@ -164,7 +178,7 @@ TEST(Conventions, AnInterruptedMatchOrMergeWritesNothing) {
   EXPECT_TRUE(fs::exists("merged/field.csv"));
 }
 
-TEST(Conventions, ManualPagesAndCompletionCoverEveryCommandAndFlag) {
+TEST_F(Conventions, ManualPagesAndCompletionCoverEveryCommandAndFlag) {
   const CliResult r = runCli({"man", "--out", "man"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto table = cli::commandTable();

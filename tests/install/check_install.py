@@ -5,7 +5,8 @@
 2. From TMP (not the source tree, no HOMINGLAB_SOURCE_ROOT): the installed hominglab-cli
    describes and homes on the installed sample; its manual pages render; its bash completion
    completes; the desktop file is valid; the installed workbench opens the sample offscreen and
-   saves a screenshot (when the GUI was built).
+   saves a screenshot (when the GUI was built); the installed Python module imports and gives
+   the CLI's vector (when it was built).
 3. The consumer project (tests/install/consumer) configures against the prefix with
    find_package(HomingLab), compiles every installed header and computes the same homing vector
    as the CLI.
@@ -78,6 +79,7 @@ def main():
             r = run(["man", "--warnings", "-l", os.path.join(man, "hominglab-cli-field.1.gz")], tmp,
                     dict(env, MANWIDTH="100", LC_ALL="C.UTF-8"))
             expect("--rr-radius" in r.stdout, "man -l of hominglab-cli-field(1) lacks --rr-radius")
+            expect("warning" not in r.stdout.lower(), f"man --warnings reported:\n{r.stdout[:400]}")
 
         # Bash completion: commands, experiment names and a command's flags.
         script = os.path.join(prefix, "share", "bash-completion", "completions", "hominglab-cli")
@@ -96,6 +98,15 @@ def main():
             shot = os.path.join(tmp, "gui.png")
             run([gui, sample, "--screenshot", shot], tmp, dict(env, QT_QPA_PLATFORM="offscreen"))
             expect(os.path.getsize(shot) > 10000, "the installed workbench's screenshot is empty")
+
+        # The Python module, installed where Debian's python3 looks (dist-packages under the prefix).
+        site = os.path.join(prefix, "lib", "python3", "dist-packages")
+        if os.path.isdir(os.path.join(build, "app", "python")):  # the module was built
+            expect(os.path.isdir(site), f"the Python module is not installed in {site}")
+            prog = ("import hominglab as hl; ds = hl.load_dataset(%r); "
+                    "v = hl.home_vector(ds, 'home', 'g_0_0', method='alv'); print(v.status, v.direction_deg)" % sample)
+            out = run(["/usr/bin/python3", "-c", prog], tmp, dict(env, PYTHONPATH=site)).stdout.split()
+            expect(out[0] == "ok" and abs(float(out[1]) - cli_dir) < 1e-9, f"the installed module printed {out}")
 
         # A project of its own against the installed CMake package.
         consumer = os.path.join(tmp, "consumer-build")

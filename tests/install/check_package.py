@@ -86,6 +86,10 @@ def main():
                   "./usr/share/hominglab/datasets/lab-stereo/dataset.yaml",
                   "./usr/share/hominglab/presets/table-4.1.yaml"):
             expect(f in files, f"hominglab lacks {f}")
+        if os.path.exists(os.path.join(build, "app", "python")):  # the Python module was built
+            expect(re.search(r"\./usr/lib/python3/dist-packages/hominglab\.cpython-[^ ]*\.so$", files, re.M),
+                   "hominglab lacks the Python module in /usr/lib/python3/dist-packages")
+            expect("python3" in deps and "python3-numpy" in deps, f"the module's Python and numpy are not dependencies: {deps}")
         dev_files = run(["dpkg-deb", "-c", dev[0]])
         expect("/HomingLabConfig.cmake" in dev_files and "./usr/include/hominglab/dataset/load.h" in dev_files,
                "hominglab-dev lacks the CMake package or the headers")

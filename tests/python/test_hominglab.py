@@ -1,0 +1,178 @@
+"""The Python module against the CLI: same datasets, matches, vectors and field rows.
+
+Run by ctest (python_module) with PYTHONPATH at the built module and HOMINGLAB_CLI at the
+built hominglab-cli; pytest -q tests/python does the same by hand with those two set.
+"""
+import _thread
+import csv
+import json
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import hominglab as hl
+
+ROOT = os.environ.get("HOMINGLAB_SOURCE_ROOT", os.path.join(os.path.dirname(__file__), "..", ".."))
+LAB = os.path.join(ROOT, "datasets", "lab-stereo")
+ROOM = os.path.join(ROOT, "datasets", "room-panorama")
+CLI = os.environ.get("HOMINGLAB_CLI", "hominglab-cli")
+
+
+def cli(*args):
+    p = subprocess.run([CLI, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       env=dict(os.environ, XDG_CACHE_HOME=os.environ.get("TMPDIR", "/tmp")))
+    assert p.returncode == 0, p.stderr
+    return p.stdout
+
+
+@pytest.fixture(scope="module")
+def lab():
+    return hl.load_dataset(LAB)
+
+
+def test_version_is_the_programs():
+    assert cli("--version").strip() == f"hominglab-cli {hl.__version__}"
+
+
+def test_dataset_snapshots_sensors_and_views(lab):
+    assert len(lab) == 11 and lab.format == "native" and lab.grid["nx"] == 3
+    ids = [s.id for s in lab.snapshots]
+    assert ids[0] == "home" and "g_0_0" in ids
+    home = lab.snapshot("home")
+    assert home.ground_truth["x_m"] == pytest.approx(0.0) and home.imu["roll_deg"] == pytest.approx(0.0)
+    assert home.sonar_m.shape == (len(home.sonar_m),) and np.all(home.sonar_m > 0)
+    info = json.loads(cli("info", LAB, "--json", "--table", "--quick"))
+    for row, s in zip(info["table"], lab.snapshots):
+        assert row["id"] == s.id and row["x_m"] == pytest.approx(s.ground_truth["x_m"])
+    (view,) = lab.views("g_0_0")
+    assert view["image"].dtype == np.uint8 and view["image"].shape == (120, 800, 3)
+    assert view["depth"].dtype == np.float32 and view["depth"].shape == (120, 800)
+    assert view["depth"].max() > 0.5
+
+
+def test_errors_are_python_exceptions_with_the_same_messages(lab, tmp_path):
+    with pytest.raises(KeyError, match="no snapshot 'nowhere'"):
+        lab.snapshot("nowhere")
+    with pytest.raises(ValueError, match="unknown load option 'spacing'.*spacing_m"):
+        hl.load_dataset(LAB, spacing=1)
+    (tmp_path / "dataset.yaml").write_text("format: hominglab\nversion: 99\n")
+    with pytest.raises(hl.DatasetError, match="dataset.yaml"):
+        hl.load_dataset(str(tmp_path))
+    assert issubclass(hl.DatasetError, ValueError)
+    with pytest.raises(ValueError, match="unknown homing method 'warping'"):
+        hl.home_vector(lab, "home", "g_0_0", method="warping")
+    with pytest.raises(ValueError, match="unknown option 'match.ratoi'"):
+        hl.match(lab, "home", "g_0_0", options={"match.ratoi": 0.8})
+
+
+def test_method_names_are_the_method_table():
+    table = [line.split()[0] for line in cli("methods").splitlines() if line and not line.startswith(" ")]
+    assert hl.method_names() == table
+
+
+def test_match_arrays_agree_with_the_cli(lab):
+    m = hl.match(lab, "home", "g_0_0")
+    n = len(m["status"])
+    assert m["home_px"].shape == (n, 2) and m["bearings_deg"].shape == (n, 2) and m["home_xyz_m"].shape == (n, 3)
+    assert m["kept"] == m["status"].count("kept")
+    j = json.loads(cli("match", LAB, "--home", "home", "--current", "g_0_0", "--no-cache", "--json"))
+    assert m["kept"] == j["kept"] and n == len(j["matches"]) and m["home_features"] == j["home_features"]
+    kept = [i for i, s in enumerate(m["status"]) if s == "kept"]
+    assert np.all(np.isfinite(m["home_xyz_m"][kept]))  # lab-stereo has depth everywhere it matches
+    assert np.all(np.abs(m["bearings_deg"]) <= 180)
+
+
+def test_options_by_dict_and_keyword_are_the_same_and_change_the_result(lab):
+    default = hl.match(lab, "home", "g_0_0")["kept"]
+    by_dict = hl.match(lab, "home", "g_0_0", options={"match.ratio": 0.9, "match.geometric": "none"})["kept"]
+    by_kw = hl.match(lab, "home", "g_0_0", match__ratio=0.9, match__geometric="none")["kept"]
+    assert by_dict == by_kw and by_dict > default
+    j = json.loads(cli("match", LAB, "--home", "home", "--current", "g_0_0", "--no-cache", "--json",
+                       "--ratio", "0.9", "--geometric", "none"))
+    assert by_kw == j["kept"]
+
+
+def test_home_vector_equals_the_clis(lab):
+    j = json.loads(cli("home", LAB, "--home", "home", "--current", "g_0_0", "--method", "rigid,alv", "--no-cache",
+                       "--preset", "table-4.1", "--json"))
+    for row in j["methods"]:
+        v = hl.home_vector(lab, "home", "g_0_0", method=row["method"], preset="table-4.1")
+        assert v.status == row["status"] == "ok"
+        assert v.direction_deg == pytest.approx(row["direction_deg"], abs=1e-9)
+        assert v.used == row["used"]
+        assert v.errors["direction_deg"] == pytest.approx(row["error"]["direction_deg"], abs=1e-9)
+        if row["distance_m"] is None:
+            assert v.distance_m is None
+        else:
+            assert v.distance_m == pytest.approx(row["distance_m"], abs=1e-9)
+
+
+def test_field_rows_are_the_clis(lab, tmp_path):
+    rows = hl.field(lab, home="home", methods=["alv", "rigid"])
+    out = tmp_path / "field.csv"
+    cli("field", LAB, "--home", "home", "--method", "alv,rigid", "--no-cache", "--quiet", "--out", str(out))
+    with open(out) as f:
+        want = list(csv.DictReader(f))
+    assert len(rows) == len(want) == 16
+    for r, w in zip(rows, want):
+        assert (r["current"], r["method"], r["status"]) == (w["current"], w["method"], w["status"])
+        assert r["direction_deg"] == pytest.approx(float(w["direction_deg"]), abs=1e-3)
+        assert r["error_deg"] == pytest.approx(float(w["error_deg"]), abs=1e-3)
+    aae = np.mean([r["error_deg"] for r in rows if r["method"] == "alv"])
+    assert 0 < aae < 90
+
+
+def test_long_work_releases_the_gil():
+    room = hl.load_dataset(ROOM)
+    ticks = 0
+    done = threading.Event()
+
+    def work():
+        hl.field(room, home="g_4_8", methods=["alv"], threads=1)
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    while t.is_alive():  # not done.is_set(): an exception in work() would spin forever
+        ticks += 1
+        time.sleep(0.01)
+    t.join()
+    assert done.is_set()
+    assert ticks > 20  # this thread kept running Python while the field was computed
+
+
+def test_ctrl_c_cancels_long_work():
+    room = hl.load_dataset(ROOM)
+    threading.Timer(0.5, _thread.interrupt_main).start()
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        hl.field(room, home="g_4_8", threads=1)  # every method over 169 cells: far longer than 0.5 s
+    assert time.monotonic() - t0 < 10
+
+
+def test_playback_in_a_world_is_the_clis(tmp_path):
+    run = hl.playback(world="lab", home=(0, 0, 0), start=(1.2, 0.6, 180), method="alv", view="pano",
+                      playback__max_steps=6)
+    out = tmp_path / "run"
+    j = json.loads(cli("playback", "--world", "lab", "--home", "0,0,0", "--start", "1.2,0.6,180", "--method", "alv",
+                       "--view", "pano", "--set", "playback.max_steps=6", "--no-cache", "--json", "--out", str(out)))
+    assert run["stop_reason"] == j["stop_reason"] and run["steps"] == j["steps"]
+    assert run["final_error_m"] == pytest.approx(j["final_error_m"], abs=1e-6)
+    t = run["trajectory"]
+    assert t.shape == (run["steps"], 4)
+    assert t[0, 0] == pytest.approx(1.2) and t[0, 1] == pytest.approx(0.6)
+
+
+def test_playback_on_a_grid_and_its_errors(lab):
+    run = hl.playback(dataset=lab, home="home", start="g_0_0", method="rigid", playback__max_steps=4)
+    assert run["steps"] >= 1 and run["trajectory"][0, 0] == pytest.approx(lab.snapshot("g_0_0").ground_truth["x_m"])
+    with pytest.raises(ValueError, match="give a world .* or a dataset"):
+        hl.playback(home=(0, 0), start=(1, 0))
+    with pytest.raises(ValueError, match="a pose is"):
+        hl.playback(world="lab", home=(0,), start=(1, 0))
+    with pytest.raises(ValueError, match="unknown option 'playback.max_stepz'"):
+        hl.playback(world="lab", home=(0, 0), start=(1, 0), playback__max_stepz=3)
