@@ -176,3 +176,15 @@ def test_playback_on_a_grid_and_its_errors(lab):
         hl.playback(world="lab", home=(0,), start=(1, 0))
     with pytest.raises(ValueError, match="unknown option 'playback.max_stepz'"):
         hl.playback(world="lab", home=(0, 0), start=(1, 0), playback__max_stepz=3)
+
+
+def test_the_readmes_analysis_script_runs(tmp_path, capsys, monkeypatch):
+    text = open(os.path.join(ROOT, "README.md")).read()
+    start = text.index("A field's average angular error per method")
+    block = text[text.index("```python\n", start) + 10:text.index("```", text.index("```python\n", start) + 10)]
+    monkeypatch.chdir(ROOT)
+    exec(compile(block.replace('"alv-field.png"', repr(str(tmp_path / "alv-field.png"))), "README.md", "exec"), {})
+    lines = capsys.readouterr().out.splitlines()
+    assert [l.split()[0] for l in lines] == ["alv", "grad-nw", "rigid"]
+    assert "failed 169" in lines[2] and "AAE     -" in lines[2]  # no depth in the panoramas
+    assert float(lines[0].split("AAE")[1].split()[0]) < 30
