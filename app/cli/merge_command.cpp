@@ -37,7 +37,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-int mergeExperiments(const std::vector<std::string>& files, const std::string& out_dir, Io io) {
+int mergeExperiments(const std::vector<std::string>& files, const std::string& out_dir, bool print_json, Io io) {
   const JobContext ctx(io.cancel, {});
   std::vector<std::pair<std::string, std::string>> texts;
   for (const auto& f : files) {
@@ -47,6 +47,16 @@ int mergeExperiments(const std::vector<std::string>& files, const std::string& o
   const ExperimentOutput out = mergeExperimentShards(texts);
   ctx.throwIfCancelled();  // the last point where an interruption leaves nothing written
   writeExperimentOutput(out_dir, out);
+  if (print_json) {  // as `experiment --json` prints it: what was written and the result's JSON
+    nlohmann::json names = nlohmann::json::array(), result = nullptr;
+    for (const auto& f : out.files) {
+      names.push_back(f.name);
+      if (result.is_null() && f.name.size() > 5 && f.name.compare(f.name.size() - 5, 5, ".json") == 0)
+        result = nlohmann::json::parse(f.content);
+    }
+    io.out << jsonText({{"merged_shards", files.size()}, {"out", out_dir}, {"files", names}, {"result", result}});
+    return kExitOk;
+  }
   io.out << out.summary << "merged " << files.size() << " shards; wrote " << out.files.size() << " files to " << out_dir
          << "\n";
   return kExitOk;
@@ -100,7 +110,7 @@ ReturnRatioOptions checkFieldShards(const std::vector<std::string>& files) {
 }
 
 int mergeFields(const std::vector<std::string>& files, const std::string& dataset, const LoadFlags& load, bool plot,
-                ReturnRatioOptions rr, const std::string& out_dir, Io io) {
+                bool print_json, ReturnRatioOptions rr, const std::string& out_dir, Io io) {
   if (dataset.empty())
     throw CLI::ValidationError("--dataset", "merging field shards needs the dataset they were run on");
   const ReturnRatioOptions recorded = checkFieldShards(files);
@@ -167,6 +177,10 @@ int mergeFields(const std::vector<std::string>& files, const std::string& datase
     writeFileAtomic(dir / (p.stem + ".png"), p.png);
   }
   const size_t plots = 2 * plot_files.size();
+  if (print_json) {  // field.json, as `field --json` prints it
+    io.out << json;
+    return kExitOk;
+  }
   io.out << fieldTable(sums) << "merged " << files.size() << " shards (" << rows.size() << " rows); wrote " << 2 + plots
          << " files to " << out_dir << "\n";
   return kExitOk;
@@ -182,13 +196,15 @@ int runMerge(const std::vector<std::string>& args, Io io) {
   app.name(args.empty() ? "merge" : args[0]);
   std::vector<std::string> files;
   std::string out_dir, dataset;
-  bool plot = false;
+  bool plot = false, print_json = false;
   LoadFlags load;
   ReturnRatioOptions rr;
   app.add_option("FILES", files, "shard files, all of one run")->required();
   app.add_option("--out,-o", out_dir, "output folder (created if needed)")->required();
   app.add_option("--dataset", dataset, "field shards: the dataset folder they were computed on");
   app.add_flag("--plot", plot, "field shards: also write quiver plots (SVG and PNG) per home and method");
+  app.add_flag("--json", print_json,
+               "print the merged summary JSON (as field --json or experiment --json) instead of the table");
   OptionFlags rr_flags;  // field shards: empty values are the shards' own
   rr_flags.mention_set = false;
   rr_flags.add(app, returnRatioOptionTable(), rr);
@@ -200,9 +216,9 @@ int runMerge(const std::vector<std::string>& args, Io io) {
         std::count_if(files.begin(), files.end(), [](const std::string& f) { return endsWith(f, ".json"); }));
     const size_t csv = static_cast<size_t>(
         std::count_if(files.begin(), files.end(), [](const std::string& f) { return endsWith(f, ".csv"); }));
-    if (json == files.size()) return mergeExperiments(files, out_dir, io);
+    if (json == files.size()) return mergeExperiments(files, out_dir, print_json, io);
     if (std::string e = rr.check(); !e.empty()) throw std::invalid_argument("--rr-*: " + e);
-    if (csv == files.size()) return mergeFields(files, dataset, load, plot, rr, out_dir, io);
+    if (csv == files.size()) return mergeFields(files, dataset, load, plot, print_json, rr, out_dir, io);
     throw std::invalid_argument("merge: give either experiment shards (.json) or field shards (.csv), all of one run");
   } catch (...) {
     return reportException(app.get_name(), io);

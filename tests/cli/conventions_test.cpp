@@ -73,7 +73,7 @@ TEST_F(Conventions, HelpCommandIsTheCommandsOwnHelp) {
 
 TEST_F(Conventions, EveryCommandThatPrintsResultsHasJson) {
   const std::vector<std::pair<std::string, std::string>> printing = {
-      {"info", ""},     {"match", ""},   {"home", ""},          {"field", ""},
+      {"merge", ""},    {"info", ""},    {"match", ""},         {"home", ""},      {"field", ""},
       {"playback", ""}, {"extract", ""}, {"bench", "features"}, {"bench", "field"}};
   for (const auto& [name, child] : printing)
     EXPECT_TRUE(flagsOf(cli::commandHelp(name, child)).count("--json")) << name << " " << child;
@@ -95,36 +95,46 @@ TEST_F(Conventions, JsonOutputsParseAndAgreeWithTheText) {
   EXPECT_EQ(i.at("table").size(), 11u);
   EXPECT_EQ(i.at("grid").at("nx"), 3);
 
-  const CliResult match = runCli({"match", lab(), "--home", "home", "--current", "g_0_0", "--no-cache", "--json"});
+  // One cache for the repeated runs: the second of each pair reads what the first extracted.
+  const CliResult match =
+      runCli({"match", lab(), "--home", "home", "--current", "g_0_0", "--cache", "c.sqlite", "--json"});
   ASSERT_EQ(match.code, 0) << match.err;
   const auto m = nlohmann::json::parse(match.out);
   int counted = 0;
   for (const auto& [status, n] : m.at("counts").items()) counted += n.get<int>();
   EXPECT_EQ(counted, static_cast<int>(m.at("matches").size()));
   EXPECT_EQ(m.at("counts").at("kept"), m.at("kept"));
-  const CliResult text = runCli({"match", lab(), "--home", "home", "--current", "g_0_0", "--no-cache"});
+  const CliResult text = runCli({"match", lab(), "--home", "home", "--current", "g_0_0", "--cache", "c.sqlite"});
   EXPECT_NE(text.out.find("  kept " + std::to_string(m.at("kept").get<int>()) + "\n"), std::string::npos) << text.out;
 
-  const CliResult extract = runCli({"extract", lab(), "--no-cache", "--quiet", "--digest", "--json"});
+  const CliResult extract = runCli({"extract", lab(), "--cache", "c.sqlite", "--quiet", "--digest", "--json"});
   ASSERT_EQ(extract.code, 0) << extract.err;
   const auto x = nlohmann::json::parse(extract.out);
   EXPECT_EQ(x.at("snapshots"), 11);
-  EXPECT_EQ(x.at("cache"), nullptr);
-  const CliResult extract_text = runCli({"extract", lab(), "--no-cache", "--quiet", "--digest"});
+  EXPECT_GE(x.at("hits").get<int>(), 2);  // at least the two views match extracted above
+  EXPECT_EQ(x.at("hits").get<int>() + x.at("misses").get<int>(), 11);
+  EXPECT_NE(x.at("cache").get<std::string>().find("c.sqlite"), std::string::npos);
+  const CliResult extract_text = runCli({"extract", lab(), "--cache", "c.sqlite", "--quiet", "--digest"});
   EXPECT_NE(extract_text.out.find("digest: " + x.at("digest").get<std::string>()), std::string::npos);
 
-  const CliResult bench = runCli({"bench", "field", lab(), "--home", "home", "--threads", "1", "--json"});
+  // bench field on a small grid of small panoramas (it times three whole fields and its floors).
+  ASSERT_EQ(runCli({"simulate", "--world", "room-grid", "--grid", "2x2", "--spacing", "0.5", "--views", "pano",
+                    "--pano-size", "240x50", "--grey", "--no-depth", "--quiet", "--out", "tiny"})
+                .code,
+            0);
+  const CliResult bench = runCli({"bench", "field", "tiny", "--home", "g_0_0", "--threads", "1", "--json"});
   ASSERT_EQ(bench.code, 0) << bench.err;
   const auto b = nlohmann::json::parse(bench.out);
-  EXPECT_EQ(b.at("pairs"), 8);  // the 3 x 3 grid's cells but the one at home
+  EXPECT_EQ(b.at("pairs"), 3);  // the 2 x 2 grid's cells but home's
   ASSERT_EQ(b.at("field").size(), 3u);
   for (const auto& row : b.at("floors")) EXPECT_DOUBLE_EQ(row.at("ratio").get<double>(), 1.0);
 }
 
 TEST_F(Conventions, ProgressIsOneRedrawnLineOnATerminalAndPlainLinesInALog) {
-  const std::vector<std::string> args = {"field",      lab(),      "--home",
-                                         "home",       "--method", "alv",
-                                         "--no-cache", "--out",    (fs::current_path() / "f.csv").string()};
+  // One cache for the three runs: the first extracts, the others read (the progress is the same).
+  const std::vector<std::string> args = {
+      "field", lab(),     "--home",   "home",  "--method",
+      "alv",   "--cache", "c.sqlite", "--out", (fs::current_path() / "f.csv").string()};
   const CliResult log = runCli(args);
   ASSERT_EQ(log.code, 0) << log.err;
   EXPECT_EQ(log.err.find('\r'), std::string::npos) << log.err;
@@ -144,9 +154,10 @@ TEST_F(Conventions, ProgressIsOneRedrawnLineOnATerminalAndPlainLinesInALog) {
   EXPECT_NE(tty.err.find("\rfield: 100 %"), std::string::npos) << tty.err;
   EXPECT_NE(tty.err.find("\x1b[K\n"), std::string::npos) << "the redrawn line is ended before the next message";
   EXPECT_EQ(tty.err.find(" elapsed\n"), std::string::npos);
-  EXPECT_EQ(runCli({"field", lab(), "--home", "home", "--method", "alv", "--no-cache", "--quiet", "--out", "q.csv"})
-                .err.find(" % "),
-            std::string::npos);
+  EXPECT_EQ(
+      runCli({"field", lab(), "--home", "home", "--method", "alv", "--cache", "c.sqlite", "--quiet", "--out", "q.csv"})
+          .err.find(" % "),
+      std::string::npos);
 }
 
 TEST_F(Conventions, CommandsThatWriteResultsNeedOut) {
@@ -176,6 +187,11 @@ TEST_F(Conventions, AnInterruptedMatchOrMergeWritesNothing) {
   EXPECT_FALSE(fs::exists("merged/field.csv"));
   EXPECT_EQ(runCli({"merge", "--dataset", lab(), "--out", "merged", "s.csv"}).code, 0);
   EXPECT_TRUE(fs::exists("merged/field.csv"));
+  // merge --json prints what it wrote as field.json, which field --json prints too.
+  const CliResult j = runCli({"merge", "--dataset", lab(), "--out", "merged2", "s.csv", "--json"});
+  ASSERT_EQ(j.code, 0) << j.err;
+  EXPECT_EQ(j.out, test::readText("merged2/field.json"));
+  EXPECT_EQ(nlohmann::json::parse(j.out).at("summaries").size(), 1u);
 }
 
 TEST_F(Conventions, ManualPagesAndCompletionCoverEveryCommandAndFlag) {
