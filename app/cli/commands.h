@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "dataset/dataset.h"
 #include "dataset/import_options.h"
 #include "jobs/progress.h"
@@ -17,6 +19,9 @@
 
 namespace CLI {
 class App;
+}
+namespace hl {
+struct ExperimentOutput;
 }
 
 namespace hl::cli {
@@ -68,6 +73,9 @@ int runExperiment(const std::vector<std::string>& args, Io io);
 int runField(const std::vector<std::string>& args, Io io);
 int runPlayback(const std::vector<std::string>& args, Io io);
 int runMerge(const std::vector<std::string>& args, Io io);
+// `experiment --json` and `merge --json` of experiment shards: `head` plus the files written and
+// the result (the experiment's JSON file).
+std::string experimentOutputJson(const ExperimentOutput& out, nlohmann::json head);
 int runManual(const std::vector<std::string>& args, Io io);      // "man": roff pages (manual_pages.cpp)
 int runCompletion(const std::vector<std::string>& args, Io io);  // "completion": bash (completion.cpp)
 std::string completionScript();

@@ -28,17 +28,24 @@ void listExperiments(std::ostream& o) {
   for (const auto& e : experiments()) o << "  " << e.name << "  " << e.summary << "\n";
 }
 
-// --json: what was written and the result file's own JSON, on stdout.
 std::string resultJson(const std::string& name, const std::string& out_dir, const ExperimentOutput& out) {
-  nlohmann::json files = nlohmann::json::array(), result = nullptr;
-  for (const auto& f : out.files) {
-    files.push_back(f.name);
-    if (f.name == name + ".json") result = nlohmann::json::parse(f.content);
-  }
-  return jsonText(nlohmann::json{{"experiment", name}, {"out", out_dir}, {"files", files}, {"result", result}});
+  return experimentOutputJson(out, {{"experiment", name}, {"out", out_dir}});
 }
 
 }  // namespace
+
+std::string experimentOutputJson(const ExperimentOutput& out, nlohmann::json head) {
+  nlohmann::json files = nlohmann::json::array(), result = nullptr;
+  for (const auto& f : out.files) {
+    files.push_back(f.name);
+    // Each experiment writes one JSON file, its result.
+    if (result.is_null() && f.name.size() > 5 && f.name.compare(f.name.size() - 5, 5, ".json") == 0)
+      result = nlohmann::json::parse(f.content);
+  }
+  head["files"] = files;
+  head["result"] = result;
+  return jsonText(head);
+}
 
 int runExperiment(const std::vector<std::string>& args, Io io) {
   if (args.size() < 2) {

@@ -47,14 +47,8 @@ int mergeExperiments(const std::vector<std::string>& files, const std::string& o
   const ExperimentOutput out = mergeExperimentShards(texts);
   ctx.throwIfCancelled();  // the last point where an interruption leaves nothing written
   writeExperimentOutput(out_dir, out);
-  if (print_json) {  // as `experiment --json` prints it: what was written and the result's JSON
-    nlohmann::json names = nlohmann::json::array(), result = nullptr;
-    for (const auto& f : out.files) {
-      names.push_back(f.name);
-      if (result.is_null() && f.name.size() > 5 && f.name.compare(f.name.size() - 5, 5, ".json") == 0)
-        result = nlohmann::json::parse(f.content);
-    }
-    io.out << jsonText({{"merged_shards", files.size()}, {"out", out_dir}, {"files", names}, {"result", result}});
+  if (print_json) {
+    io.out << experimentOutputJson(out, {{"merged_shards", files.size()}, {"out", out_dir}});
     return kExitOk;
   }
   io.out << out.summary << "merged " << files.size() << " shards; wrote " << out.files.size() << " files to " << out_dir
