@@ -7,7 +7,7 @@
 include(CMakePackageConfigHelpers)
 
 set(HL_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/HomingLab)
-set(HL_CORE_MODULES geometry util jobs dataset sim nav homing features pipeline playback eval experiments)
+set(HL_CORE_MODULES geometry util jobs dataset sim nav holistic homing features pipeline playback eval experiments)
 
 # --- development ---
 set(hl_core_targets hl_core)

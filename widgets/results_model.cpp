@@ -65,7 +65,7 @@ std::optional<double> ResultsModel::value(int row, int column) const {
   std::optional<double> out;
   switch (column) {
     // A failed method's direction is a placeholder 0, not an estimate.
-    case Direction: out = v.ok() ? std::optional<double>(rad2deg(v.direction)) : std::nullopt; break;
+    case Direction: out = v.ok() && v.has_direction ? std::optional<double>(rad2deg(v.direction)) : std::nullopt; break;
     case HeadingChange: out = degrees(v.heading_change); break;
     case Distance: out = v.distance; break;
     case RelativeDistance: out = v.relative_distance; break;

@@ -26,16 +26,6 @@
 
 namespace hl::cli {
 
-namespace {
-
-Dataset withTruthTilt(Dataset ds) {
-  for (auto& s : ds.snapshots)
-    if (s.ground_truth) s.imu = s.ground_truth->tilt;
-  return ds;
-}
-
-}  // namespace
-
 int runHome(const std::vector<std::string>& args, Io io) {
   CLI::App app{
       "Homing vectors between a home and a current snapshot: match the chosen view's features, run each method,\n"
@@ -43,7 +33,7 @@ int runHome(const std::vector<std::string>& args, Io io) {
       "time; with ground truth for both snapshots, also the errors against it."};
   app.name(args.empty() ? "home" : args[0]);
   std::string dataset, home_id, current_id, method = "all", preset;
-  bool json = false, imu_from_truth = false;
+  bool json = false;
   LoadFlags load;
   FeatureFlags features;
   app.add_option("DATASET", dataset, "dataset folder")->required();
@@ -57,8 +47,6 @@ int runHome(const std::vector<std::string>& args, Io io) {
   app.add_option("--method", method, methodListHelp())->capture_default_str();
   app.add_option("--preset", preset, presetHelp());
   app.add_flag("--json", json, "print JSON instead of the table");
-  app.add_flag("--imu-from-truth", imu_from_truth,
-               "use the ground-truth roll and pitch as the IMU reading (recordings without an IMU)");
   addLoadOptions(app, load);
   HomingOptions options;
   addFeatureOptions(app, features, true);
@@ -71,7 +59,6 @@ int runHome(const std::vector<std::string>& args, Io io) {
     for (const auto& n : names)
       if (std::string e = checkMethodOptions(n, options); !e.empty()) throw std::invalid_argument(e);
     Dataset ds = load.load(dataset, io);
-    if (imu_from_truth) ds = withTruthTilt(std::move(ds));
     if (all_pairs) return printAllPairs(ds, names, options, features, json, io);
     if (home_id.empty() || current_id.empty())
       throw CLI::ValidationError("--home and --current (or --all-pairs) are required");

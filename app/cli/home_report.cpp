@@ -32,8 +32,8 @@ void printMethodTable(const std::vector<MethodResult>& rows, bool truth, std::os
   for (const auto& r : rows) {
     const HomingVector& v = r.vector;
     o << std::left << std::setw(16) << r.method << std::setw(17) << toString(v.status) << std::right << std::setw(6)
-      << v.used << std::setw(10) << fixed(v.ok() ? std::optional(v.direction) : std::nullopt, 1, deg) << std::setw(10)
-      << fixed(v.distance, 3) << std::setw(10) << fixed(v.heading_change, 1, deg) << std::setw(10)
+      << v.used << std::setw(10) << fixed(v.ok() && v.has_direction ? std::optional(v.direction) : std::nullopt, 1, deg)
+      << std::setw(10) << fixed(v.distance, 3) << std::setw(10) << fixed(v.heading_change, 1, deg) << std::setw(10)
       << fixed(v.seconds, 2, 1000.0);
     if (truth) {
       const auto& e = r.errors;
@@ -57,15 +57,16 @@ nlohmann::json optionalJson(std::optional<double> v, double scale = 1.0) {
 nlohmann::json methodResultJson(const MethodResult& r) {
   const double deg = rad2deg(1.0);
   const HomingVector& v = r.vector;
-  nlohmann::json j{{"method", r.method},
-                   {"status", toString(v.status)},
-                   {"reason", v.reason},
-                   {"used", v.used},
-                   {"direction_deg", v.ok() ? nlohmann::json(v.direction * deg) : nlohmann::json(nullptr)},
-                   {"distance_m", optionalJson(v.distance)},
-                   {"relative_distance", optionalJson(v.relative_distance)},
-                   {"heading_change_deg", optionalJson(v.heading_change, deg)},
-                   {"seconds", v.seconds}};
+  nlohmann::json j{
+      {"method", r.method},
+      {"status", toString(v.status)},
+      {"reason", v.reason},
+      {"used", v.used},
+      {"direction_deg", v.ok() && v.has_direction ? nlohmann::json(v.direction * deg) : nlohmann::json(nullptr)},
+      {"distance_m", optionalJson(v.distance)},
+      {"relative_distance", optionalJson(v.relative_distance)},
+      {"heading_change_deg", optionalJson(v.heading_change, deg)},
+      {"seconds", v.seconds}};
   if (r.errors) {
     j["error"] = {{"direction_deg", optionalJson(r.errors->direction, deg)},
                   {"heading_change_deg", optionalJson(r.errors->heading_change, deg)},

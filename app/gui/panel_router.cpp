@@ -160,7 +160,7 @@ void PanelRouter::showVectors() {
   if (pair && pair->current_heading && pair->step < 0) {
     const auto names = workbench_->methods();
     for (const auto& r : rows) {
-      if (!r.vector.ok()) continue;
+      if (!r.vector.ok() || !r.vector.has_direction) continue;  // ridf: a compass, no arrow
       const auto at = std::find(names.begin(), names.end(), r.method);
       vectors.push_back({QString::fromStdString(r.method), r.vector.direction + *pair->current_heading,
                          methodColour(static_cast<int>(at - names.begin())), false});

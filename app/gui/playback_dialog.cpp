@@ -59,7 +59,7 @@ PlaybackDialog::PlaybackDialog(std::shared_ptr<const Dataset> dataset, int home,
     environment_->addItem(tr("World: %1").arg(QString::fromStdString(w)), QString::fromStdString(w));
   view_->addItems({"strip", "pano", "rgbd"});
   world_seed_->setRange(1, 1000000);
-  for (const auto& m : methodNames()) method_->addItem(QString::fromStdString(m));
+  for (const auto& m : drivableMethodNames()) method_->addItem(QString::fromStdString(m));
   method_->setCurrentText(QString::fromStdString(options_.method));
   if (dataset_) {
     for (const auto& s : dataset_->snapshots)

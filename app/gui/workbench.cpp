@@ -61,7 +61,21 @@ void Workbench::setMethods(std::vector<std::string> methods) {
   recomputeVectors();
 }
 
-std::vector<std::string> Workbench::methods() const { return methods_.empty() ? methodNames() : methods_; }
+std::vector<std::string> Workbench::methods() const {
+  if (!methods_.empty()) return methods_;
+  // None chosen: every method that can work on the matched view (the whole-image methods need
+  // a panorama, and would only say so on every row).
+  bool panorama = false;
+  if (dataset_ && !dataset_->views.empty()) {
+    const std::string view = options_().features.view;
+    for (const auto& v : dataset_->views)
+      if (view.empty() ? &v == &dataset_->views.front() : v.name == view) panorama = v.kind == ViewKind::Panorama;
+  }
+  std::vector<std::string> names;
+  for (const auto& m : methodTable())
+    if (panorama || !m.whole_image) names.push_back(m.name);
+  return names;
+}
 
 void Workbench::recomputeMatches() {
   if (cursor_ >= 0 && playback_ && playback_->environment) {

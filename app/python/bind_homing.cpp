@@ -76,7 +76,7 @@ PyVector vectorOf(const MethodResult& r) {
   v.method = r.method;
   v.status = toString(r.vector.status);
   v.reason = r.vector.reason;
-  v.direction_deg = deg(r.vector.direction);
+  v.direction_deg = r.vector.has_direction ? deg(r.vector.direction) : std::nan("");  // ridf: NaN
   v.distance_m = optional(r.vector.distance);
   v.heading_change_deg = optionalDeg(r.vector.heading_change);
   v.relative_distance = optional(r.vector.relative_distance);
@@ -168,7 +168,7 @@ void bindHoming(pyb::module_& m) {
          int threads, const pyb::object& options, const pyb::kwargs& kwargs) {
         const PyOptions po = readOptions(options, kwargs, preset);
         GridFieldOptions o;
-        o.methods = methods.empty() ? methodNames() : methods;
+        o.methods = methods.empty() ? drivableMethodNames() : methods;  // every method with a direction
         o.homing = po.homing;
         o.features = po.features;
         o.threads = threads;

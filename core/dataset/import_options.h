@@ -25,6 +25,11 @@ struct LoadOptions {
   std::optional<double> baseline_m;          // stereo-pair: distance between the cameras
   double max_time_gap_s = 0.02;              // tum-rgbd, euroc: largest gap when associating by time
   std::string imu_axes;                      // tum-rgbd, euroc: sensor axes giving robot x,y,z, e.g. "z,-x,-y"
+  // Sensors taken from ground truth, for recordings without them whose views share a known
+  // orientation (grid databases): each snapshot with ground truth gets its true roll and
+  // pitch as IMU, or its true heading as compass.
+  bool imu_from_truth = false;
+  bool compass_from_truth = false;
 
   // Empty if consistent, otherwise what is wrong (naming the option).
   std::string check() const;

@@ -155,6 +155,19 @@ Dataset loadDataset(const fs::path& path, const LoadOptions& opt, const JobConte
     }
   }
   checkConsistency(ds);
+  if (opt.imu_from_truth || opt.compass_from_truth) {
+    bool any = false;
+    for (Snapshot& s : ds.snapshots) {
+      if (!s.ground_truth) continue;
+      any = true;
+      if (opt.imu_from_truth) s.imu = s.ground_truth->tilt;
+      if (opt.compass_from_truth) s.compass = s.ground_truth->heading;
+    }
+    if (!any)
+      throw DatasetError(ds.table.empty() ? path : ds.table, 0,
+                         opt.compass_from_truth ? "--compass-from-truth" : "--imu-from-truth",
+                         "no snapshot has ground truth to take the sensor from");
+  }
   return ds;
 }
 

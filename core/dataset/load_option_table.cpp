@@ -55,6 +55,13 @@ const OptionTable<LoadOptions>& loadOptionTable() {
     b.text("imu_axes", HL_OPTION(o.imu_axes),
            {.help = "tum-rgbd, euroc: sensor axes giving robot x,y,z, e.g. z,-x,-y (empty: the format's)",
             .flag = "--imu-axes"});
+    b.flag("imu_from_truth", HL_OPTION(o.imu_from_truth),
+           {.help = "use the ground-truth roll and pitch as the IMU reading (recordings without an IMU)",
+            .flag = "--imu-from-truth,!--no-imu-from-truth"});
+    b.flag("compass_from_truth", HL_OPTION(o.compass_from_truth),
+           {.help = "use the ground-truth heading as the compass (grid and route databases, whose views share a "
+                    "known heading)",
+            .flag = "--compass-from-truth,!--no-compass-from-truth"});
     return t;
   }();
   return table;

@@ -12,12 +12,12 @@ namespace hl {
 namespace {
 
 std::string methodsText(const GridFieldOptions& o) {
-  return o.methods == methodNames() ? "all" : joinItemList(o.methods);
+  return o.methods == drivableMethodNames() ? "all" : joinItemList(o.methods);
 }
 
 void setMethods(GridFieldOptions& o, const std::string& text) {
   if (text == "all") {
-    o.methods = methodNames();
+    o.methods = drivableMethodNames();  // every method with a direction
     return;
   }
   std::vector<std::string> names = parseItemList(text);

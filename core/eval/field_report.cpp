@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "geometry/angles.h"
+#include "homing/registry.h"
 #include "hominglab/version.h"
 #include "util/csv.h"
 #include "util/errors.h"
@@ -253,8 +254,13 @@ std::vector<FieldRow> parseFieldRowsCsv(const std::string& text, const std::stri
     if (const auto d = csvOptionalNumber(t, row, col["direction_deg"], "direction_deg")) r.direction = *d * rad;
     r.truth = csvNumber(t, row, col["truth_deg"], "truth_deg") * rad;
     if (const auto e = csvOptionalNumber(t, row, col["error_deg"], "error_deg")) r.error = *e * rad;
-    if (r.direction.has_value() != (r.status == HomingStatus::Ok))
-      throw DatasetError(file, row.line, "direction_deg", "must be given exactly when the status is ok");
+    // A heading-only method (ridf) succeeds without a direction.
+    bool heading_only = false;
+    for (const auto& m : methodTable()) heading_only |= m.name == r.method && m.motion == MotionKind::HeadingOnly;
+    const bool needs_direction = r.status == HomingStatus::Ok && !heading_only;
+    if (r.direction.has_value() != needs_direction)
+      throw DatasetError(file, row.line, "direction_deg",
+                         "must be given exactly when the status is ok (and the method gives directions)");
     if (r.error.has_value() != r.direction.has_value())
       throw DatasetError(file, row.line, "error_deg", "must be given exactly when direction_deg is");
     r.method_seconds = csvNumber(t, row, col["method_ms"], "method_ms") / 1000.0;

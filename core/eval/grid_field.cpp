@@ -140,7 +140,7 @@ std::vector<FieldRow> computePair(const Dataset& ds, const Pair& p, long long in
     row.kept = m.result.kept();
     row.used = r.vector.used;
     row.truth = wrap(truth.direction + cur.heading);
-    if (r.vector.ok()) {
+    if (r.vector.ok() && r.vector.has_direction) {  // ridf: a compass, no direction
       row.direction = wrap(r.vector.direction + cur.heading);
       row.error = angularError(*row.direction, row.truth);
     }
@@ -174,6 +174,8 @@ std::string GridFieldOptions::check() const {
   for (const std::string& m : methods) {
     if (std::string e = checkMethodOptions(m, homing); !e.empty()) return "methods: " + e;
     if (!seen.insert(m).second) return "methods: '" + m + "' is given twice";
+    if (methodInfo(m).motion == MotionKind::HeadingOnly)
+      return "methods: '" + m + "' is a visual compass with no direction, so it has no vector field (see `home`)";
   }
   if (std::string e = features.check(); !e.empty()) return "features: " + e;
   if (threads < 0) return "threads: must be >= 0 (0 = all cores), got " + std::to_string(threads);

@@ -38,7 +38,7 @@
 namespace hl {
 
 struct GridFieldOptions {
-  std::vector<std::string> methods = methodNames();  // registry names, in output order (default: all)
+  std::vector<std::string> methods = drivableMethodNames();  // in output order (default: all with a direction)
   HomingOptions homing;
   FeatureOptions features;
   int threads = 0;  // pairs in parallel; 0 = all cores

@@ -12,6 +12,7 @@ hominglab_add_library(hl_homing
     goedeme_ransac.cpp
     goedeme_tracker.cpp
     gradient.cpp
+    holistic_methods.cpp
     homing_method.cpp
     homing_vector.cpp
     hsv.cpp
@@ -25,7 +26,7 @@ hominglab_add_library(hl_homing
     rigid.cpp
     rigid_fit.cpp
     synthetic.cpp
-  DEPS hl_nav hl_geometry hl_dataset Eigen3::Eigen
+  DEPS hl_nav hl_holistic hl_geometry hl_dataset Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
 
 # The AVX2 + FMA build of the EKF's dense update (dense_update.h), x86-64 only: its own

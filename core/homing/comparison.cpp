@@ -11,7 +11,7 @@ namespace hl {
 std::optional<MethodErrors> errorsAgainst(const HomingVector& v, const HomingTruth& truth) {
   if (!v.ok()) return std::nullopt;
   MethodErrors e;
-  if (truth.distance > 0) e.direction = std::abs(wrap(v.direction - truth.direction));
+  if (truth.distance > 0 && v.has_direction) e.direction = std::abs(wrap(v.direction - truth.direction));
   if (v.heading_change) e.heading_change = std::abs(wrap(*v.heading_change - truth.heading_change));
   if (v.distance) e.distance = std::abs(*v.distance - truth.distance);
   return e;

@@ -15,6 +15,7 @@
 
 #include "dataset/dataset.h"
 #include "dataset/snapshot.h"
+#include "dataset/view.h"
 #include "geometry/rotation.h"
 #include "homing/correspondence.h"
 
@@ -39,6 +40,9 @@ struct HomingInput {
   std::optional<double> previous_distance;  // m, previous step's distance estimate
   int step = 0;                             // homing step, 0 = first
   std::vector<TrackedFrame> track;          // frames after the current view (goedeme-ekf)
+  // The matched view's images when it is a 360-degree panorama, for the whole-image methods
+  // (core/holistic); unset otherwise.
+  std::optional<View> home_panorama, current_panorama;
 };
 
 }  // namespace hl

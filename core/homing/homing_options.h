@@ -13,6 +13,7 @@
 #include "homing/goedeme_ransac.h"
 #include "homing/goedeme_tracker.h"
 #include "homing/gradient.h"
+#include "homing/holistic_methods.h"
 #include "homing/hsv.h"
 #include "homing/predsearch.h"
 #include "homing/rhsv.h"
@@ -30,6 +31,9 @@ struct HomingOptions {
   PredSearchOptions predsearch;         // "predsearch"
   GradientOptions gradient;             // "grad-aw", "grad-nw", "grad-kw" (weighting set by the name)
   RigidOptions rigid;                   // "rigid"
+  RidfOptions ridf;                     // "ridf"
+  MfdidOptions mfdid;                   // "mfdid"
+  MinWarpingOptions minwarping;         // "minwarping"
   // Every section's check(), each message prefixed with its method name; empty if valid.
   std::string check() const;
 };

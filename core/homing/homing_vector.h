@@ -45,6 +45,7 @@ struct HomingVector {
   std::optional<double> distance;           // m; nullopt = unknown scale
   std::optional<double> relative_distance;  // fraction of the first estimate (scale-free methods)
   std::optional<double> heading_change;     // rad; nullopt = unknown
+  bool has_direction = true;                // false: a visual compass (ridf), direction means nothing
   int used = 0;                             // correspondences that contributed
   HomingStatus status = HomingStatus::Ok;
   std::string reason;             // why, when status != Ok (may also note caveats when Ok)

@@ -67,6 +67,50 @@ void addGoedemeRansac(OptionTable<HomingOptions>& t, const std::string& s, Sub s
             {.help = "fewer inliers (the sample included) give degenerate", .source = kOurs}, 0);
 }
 
+const char* const kZeil = "Zeil, Hofmann & Chahl 2003";
+const char* const kMoellerVardy = "Möller & Vardy 2006";
+const char* const kMinWarping = "Möller, Krzykawski & Gerstmayr 2010";
+
+// The panorama preparation every whole-image method has (core/holistic/panorama.h).
+template <class Sub>
+void addPrep(OptionTableBuilder<HomingOptions>& b, Sub sub) {
+  b.integer("width", HL_SUB(width),
+            {.help = "columns the panoramas are resized to (0: the view's own)", .source = kOurs}, 0, 4096);
+  b.integer("height", HL_SUB(height), {.help = "rows they are resized to (0: keep the aspect ratio)", .source = kOurs},
+            0, 4096);
+  b.number("sky_rows", HL_SUB(sky_rows), {.help = "share of the rows masked from the top (sky)", .source = kZeil}, 0.0,
+           0.95);
+  b.number("ground_rows", HL_SUB(ground_rows),
+           {.help = "share of the rows masked from the bottom (ground)", .source = kZeil}, 0.0, 0.95);
+}
+
+void addHolistic(OptionTable<HomingOptions>& t) {
+  const std::vector<std::string> metrics{"absolute", "rms", "correlation"};
+  OptionTableBuilder<HomingOptions> r(t, "ridf");
+  addPrep(
+      r, [](auto& o) -> auto& { return o.ridf.prep; });
+  r.enumeration("metric", HL_OPTION(o.ridf.metric), idfMetricFromString, metrics,
+                {.help = "image difference: mean absolute, RMS, or 1 - correlation", .source = kZeil});
+  OptionTableBuilder<HomingOptions> m(t, "mfdid");
+  addPrep(
+      m, [](auto& o) -> auto& { return o.mfdid.prep; });
+  m.flag("use_compass", HL_OPTION(o.mfdid.use_compass),
+         {.help = "align by the views' compasses when both have one (else by the RIDF)", .source = kMoellerVardy});
+  m.enumeration("ridf_metric", HL_OPTION(o.mfdid.ridf_metric), idfMetricFromString, metrics,
+                {.help = "image difference of the RIDF alignment", .source = kZeil});
+  OptionTableBuilder<HomingOptions> w(t, "minwarping");
+  addPrep(
+      w, [](auto& o) -> auto& { return o.minwarping.prep; });
+  w.integer("direction_steps", HL_OPTION(o.minwarping.search.direction_steps),
+            {.help = "candidate travel directions (divides width)", .source = kMinWarping}, 4, 4096);
+  w.integer("compass_steps", HL_OPTION(o.minwarping.search.compass_steps),
+            {.help = "candidate heading changes (divides width)", .source = kMinWarping}, 4, 4096);
+  w.integer("scale_planes", HL_OPTION(o.minwarping.search.scale_planes),
+            {.help = "vertical magnifications searched, log-spaced", .source = kMinWarping}, 1, 64);
+  w.number("max_scale", HL_OPTION(o.minwarping.search.max_scale),
+           {.help = "largest magnification (and 1 / the smallest)", .source = kMinWarping}, 1.0, 10.0);
+}
+
 #undef HL_SUB
 
 void addRhsv(OptionTable<HomingOptions>& t) {
@@ -184,6 +228,7 @@ OptionTable<HomingOptions> makeTable() {
   addGoedemeEkf(t);
   addBearingOnly(t);
   addRigid(t);
+  addHolistic(t);
   return t;
 }
 

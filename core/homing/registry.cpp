@@ -64,6 +64,15 @@ std::vector<MethodInfo> buildTable() {
        "planar rigid motion of the matched 3D points, levelled (RANSAC, then a noise-weighted fit): metric vector and "
        "heading",
        "rigid", MotionKind::Metric, checker(&O::rigid), factory<RigidMethod>(&O::rigid)},
+      {"ridf", "Zeil, Hofmann & Chahl 2003 (rotational image difference function)",
+       "visual compass: the turn of the home panorama that minimises the image difference (heading change only)",
+       "ridf", MotionKind::HeadingOnly, checker(&O::ridf), factory<RidfMethod>(&O::ridf), true},
+      {"mfdid", "Möller & Vardy 2006 (matched-filter descent in image distances)",
+       "whole-image: gradient of the image distance predicted by matched filters, after compass or RIDF alignment",
+       "mfdid", MotionKind::BearingOnly, checker(&O::mfdid), factory<MfdidMethod>(&O::mfdid), true},
+      {"minwarping", "Möller, Krzykawski & Gerstmayr 2010 (MinWarping)",
+       "whole-image: searches travel direction and compass turn; each home column takes its best allowed match",
+       "minwarping", MotionKind::BearingOnly, checker(&O::minwarping), factory<MinWarpingMethod>(&O::minwarping), true},
   };
 }
 
@@ -76,6 +85,7 @@ const char* motionKindName(MotionKind kind) {
     case MotionKind::Metric: return "metric";
     case MotionKind::BearingOnly: return "bearing-only";
     case MotionKind::Structure: return "structure";
+    case MotionKind::HeadingOnly: return "heading-only";
   }
   return "?";
 }
@@ -88,6 +98,13 @@ const std::vector<MethodInfo>& methodTable() {
 std::vector<std::string> methodNames() {
   std::vector<std::string> names;
   for (const auto& m : methodTable()) names.push_back(m.name);
+  return names;
+}
+
+std::vector<std::string> drivableMethodNames() {
+  std::vector<std::string> names;
+  for (const auto& m : methodTable())
+    if (m.motion != MotionKind::HeadingOnly) names.push_back(m.name);
   return names;
 }
 

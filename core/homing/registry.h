@@ -25,6 +25,7 @@ enum class MotionKind {
   Metric,       // turn and drive the metric vector; stop when it is shorter than hsv.dtol
   BearingOnly,  // direction only: drive a step that halves when the direction turns back
   Structure,    // tracked EKF (Goedemé et al.): stop at a share of the first distance estimate
+  HeadingOnly,  // a visual compass: no direction, so it cannot drive (playback refuses it)
 };
 const char* motionKindName(MotionKind kind);  // "stereo-step", "stereo-sonar", "metric", ...
 
@@ -36,6 +37,7 @@ struct MethodInfo {
   MotionKind motion;
   std::function<std::string(const HomingOptions&)> check;  // "" if its options are valid
   std::function<std::unique_ptr<HomingMethod>(const HomingOptions&)> make;
+  bool whole_image = false;  // compares the panoramas themselves (core/holistic), not matches
 };
 
 // In the order tables and help list them.
@@ -46,6 +48,8 @@ const MethodInfo& methodInfo(const std::string& name);
 // "hsv", "rhsv", "argyros", "goedeme-ransac", "goedeme-ekf", "alv", "predsearch",
 // "grad-aw", "grad-nw", "grad-kw", "rigid".
 std::vector<std::string> methodNames();
+// The methods playback can drive (all but the heading-only visual compass).
+std::vector<std::string> drivableMethodNames();
 std::string methodNamesText();  // "hsv, rhsv, ..." for help texts and errors
 
 std::unique_ptr<HomingMethod> makeMethod(const std::string& name, const HomingOptions& options = {});

@@ -82,6 +82,10 @@ HomingInput homingInput(const PairMatches& pair, const Snapshot& home, const Sna
   in.current_compass = current.compass;
   in.sonar = current.sonar;
   in.sonar_config = ds.sonar;
+  if (pair.home_view.spec.kind == ViewKind::Panorama && pair.current_view.spec.kind == ViewKind::Panorama) {
+    in.home_panorama = pair.home_view;  // cv::Mat shares the pixels: no copy
+    in.current_panorama = pair.current_view;
+  }
   return in;
 }
 

@@ -130,6 +130,9 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
                         const PlaybackOptions& options, FeatureCache* cache, const JobContext& ctx) {
   if (const std::string e = options.check(); !e.empty()) throw std::invalid_argument("PlaybackOptions: " + e);
   const MotionKind kind = methodInfo(options.method).motion;  // throws for an unknown method
+  if (kind == MotionKind::HeadingOnly)
+    throw std::invalid_argument("method '" + options.method +
+                                "' is a visual compass (heading change only) and cannot drive home; try minwarping");
   const bool tracked = kind == MotionKind::Structure || options.track;
   std::unique_ptr<HomingMethod> method;
   std::optional<GoedemeTracker> ekf;
@@ -280,6 +283,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
         m = turnAndDrive(robot, v.direction, std::min(v.distance.value_or(step_length), options.max_step));
         break;
       case MotionKind::BearingOnly:
+      case MotionKind::HeadingOnly:  // refused above
       case MotionKind::Structure: m = turnAndDrive(robot, v.direction, std::min(step_length, options.max_step)); break;
     }
     s.rotate = wrap(m.rotate);  // net turn (RHSV's short-step turns can add up past 180 degrees)

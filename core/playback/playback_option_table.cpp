@@ -13,7 +13,7 @@ constexpr long long kIntMax = std::numeric_limits<int>::max();
 OptionTable<PlaybackOptions> makeTable() {
   OptionTable<PlaybackOptions> t;
   OptionTableBuilder<PlaybackOptions> b(t, "playback");
-  b.choice("method", HL_OPTION(o.method), methodNames(),
+  b.choice("method", HL_OPTION(o.method), drivableMethodNames(),
            {.help = "homing method (docs/methods.md)", .source = kOurs, .flag = "--method", .label = "Method"});
   b.integer("max_steps", HL_OPTION(o.max_steps),
             {.help = "homing steps (views) at most", .source = kOurs, .flag = "--max-steps", .label = "Max steps"}, 1,

@@ -12,3 +12,8 @@ hominglab_warnings(hominglab_bench_homing)
 add_executable(hominglab_bench_features features_bench.cpp)
 target_link_libraries(hominglab_bench_features PRIVATE hl_features hl_sim benchmark::benchmark)
 hominglab_warnings(hominglab_bench_features)
+
+# Whole-image methods: MinWarping per pair at 288 x 48 and 720 x 150, the RIDF, one image difference.
+add_executable(hominglab_bench_holistic holistic_bench.cpp)
+target_link_libraries(hominglab_bench_holistic PRIVATE hl_holistic hl_sim benchmark::benchmark)
+hominglab_warnings(hominglab_bench_holistic)

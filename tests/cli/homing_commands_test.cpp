@@ -48,6 +48,11 @@ TEST(HomeCommand, EveryMethodWithErrorsAgainstTruth) {
   for (const auto& m : j["methods"]) {
     const std::string name = m["method"].get<std::string>();
     SCOPED_TRACE(name);
+    if (methodInfo(name).whole_image) {  // a stereo strip is no panorama: said, not computed
+      EXPECT_EQ(m["status"], "degenerate");
+      EXPECT_NE(m["reason"].get<std::string>().find("panorama"), std::string::npos);
+      continue;
+    }
     EXPECT_GE(m["seconds"].get<double>(), 0.0);
     EXPECT_EQ(m["status"], "ok") << m["reason"];
     ASSERT_TRUE(m.contains("error"));

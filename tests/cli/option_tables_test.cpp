@@ -67,8 +67,8 @@ TEST(OptionTables, EveryStructFieldHasARow) {
   EXPECT_EQ(memberCount<MotionNoise>(), 3);
   EXPECT_EQ(rowsIn(playbackOptionTable(), "motion"), 3);
   // HomingOptions: one section per member.
-  EXPECT_EQ(memberCount<HomingOptions>(), 9);
-  EXPECT_EQ(static_cast<int>(presetSections().size()), 9);
+  EXPECT_EQ(memberCount<HomingOptions>(), 12);
+  EXPECT_EQ(static_cast<int>(presetSections().size()), 12);
   const auto& h = presetFields();
   // hsv: 8 own members (ransac aside) + RigidRansacOptions' 5.
   EXPECT_EQ(memberCount<HsvOptions>(), 9);
@@ -113,7 +113,7 @@ T perturbed(const OptionTable<T>& t, const std::map<std::string, std::string>& t
       case OptionKind::Number:
       case OptionKind::Metres: {
         double d = std::get<double>(v) * 1.37 + 0.013 * k;
-        if (d > f.hi) d = (std::get<double>(v) + f.lo) / 2;
+        if (d > f.hi) d = (std::get<double>(v) + f.hi) / 2;  // inside the range, and not the default
         f.set(o, d);
         break;
       }
@@ -212,8 +212,8 @@ TEST(OptionTables, EveryFieldSurvivesYamlJsonAndCommandLine) {
   expectRoundTrips(matchOptionTable());
   expectRoundTrips(playbackOptionTable());
   expectRoundTrips(presetFields());
-  EXPECT_EQ(memberCount<LoadOptions>(), 7);
-  EXPECT_EQ(loadOptionTable().size(), 7u);
+  EXPECT_EQ(memberCount<LoadOptions>(), 9);
+  EXPECT_EQ(loadOptionTable().size(), 9u);
   expectRoundTrips(loadOptionTable(), {{"load.spacing_m", "0.3"},
                                        {"load.intrinsics", "500,501,320.5,240"},
                                        {"load.depth_scale_m", "0.001"},
@@ -233,7 +233,7 @@ TEST(OptionTables, FieldAndReturnRatioRoundTrip) {
   EXPECT_THROW(setOptionText(fieldOptionTable(), o, "field.methods", "alv,nope"), std::invalid_argument);
   EXPECT_THROW(setOptionText(fieldOptionTable(), o, "field.shard", "3/2"), std::invalid_argument);
   setOptionText(fieldOptionTable(), o, "field.methods", "all");
-  EXPECT_EQ(o.methods, methodNames());
+  EXPECT_EQ(o.methods, drivableMethodNames());  // all but ridf, which has no direction
 }
 
 TEST(OptionTables, SimulationOptionsRoundTrip) {

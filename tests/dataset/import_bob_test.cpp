@@ -13,6 +13,31 @@ namespace {
 
 namespace fs = std::filesystem;
 
+TEST(ImportBob, SensorsFromTruthForAGridWithOneHeading) {
+  HL_REQUIRE_SHARED(dir, "bob-example_grid");
+  LoadOptions o;
+  EXPECT_FALSE(loadDataset(dir, o).snapshots[0].compass);  // the database records none
+  o.compass_from_truth = true;
+  o.imu_from_truth = true;
+  const Dataset ds = loadDataset(dir, o);
+  for (const Snapshot& s : ds.snapshots) {
+    ASSERT_TRUE(s.compass && s.imu) << s.id;
+    EXPECT_EQ(*s.compass, s.ground_truth->heading);
+    EXPECT_EQ(s.imu->roll, s.ground_truth->tilt.roll);
+  }
+  // Nothing to take them from: the error names the option.
+  test::TempDir tmp;
+  cv::Mat depth;
+  double fx = 0;
+  const fs::path pair = test::writeStereoPair(tmp.path() / "pair", 64, 48, 0.1, &depth, &fx);  // no ground truth
+  try {
+    loadDataset(pair, o);
+    FAIL();
+  } catch (const DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("--compass-from-truth"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ImportBob, GridSample) {
   HL_REQUIRE_SHARED(dir, "bob-example_grid");
   const auto before = test::snapshotFiles(dir);

@@ -46,6 +46,7 @@ void expectFinite(const HomingVector& v, size_t n, const std::string& what) {
 
 TEST(Degenerate, ZeroOneOrTwoMatchesGiveAStatusNotNaN) {
   for (const auto& name : methodNames()) {
+    if (methodInfo(name).whole_image) continue;  // no panoramas: degenerate (holistic_methods_test)
     const auto m = makeMethod(name);
     for (size_t n = 0; n <= 2; ++n) {
       std::vector<Correspondence> matches;
@@ -91,6 +92,7 @@ TEST(Degenerate, NonFiniteOrMissingDataIsIgnored) {
     c.point = Eigen::Vector3d(nan, 1, 1);
   }
   for (const auto& name : methodNames()) {
+    if (methodInfo(name).whole_image) continue;  // no matches used
     const HomingVector v = makeMethod(name)->compute(p.input);
     expectFinite(v, p.input.matches.size(), name);
     EXPECT_TRUE(v.ok()) << name << ": " << v.reason;  // half the matches are still good

@@ -22,7 +22,10 @@ HomingOptions table41() {
 OptionValue perturbed(const PresetField& f, const OptionValue& v, int k) {
   switch (f.kind) {
     case OptionKind::Number:
-    case OptionKind::Metres: return std::get<double>(v) * 1.37 + 0.013 * (k + 1);
+    case OptionKind::Metres: {
+      const double x = std::get<double>(v) * 1.37 + 0.013 * (k + 1);
+      return x <= f.hi ? x : 0.5 * (f.lo + f.hi);  // a share in [0, 0.95] stays inside
+    }
     case OptionKind::Degrees: return deg2rad(12.345 + 0.1 * k);
     case OptionKind::Integer: return std::get<long long>(v) + 1 + k % 3;
     case OptionKind::Flag: return !std::get<bool>(v);
@@ -63,8 +66,9 @@ TEST(PresetFields, CoverEveryPresetKeyInOrder) {
   EXPECT_EQ(presetField("rigid.level").kind, OptionKind::Flag);
   EXPECT_EQ(presetField("argyros.max_pairs").kind, OptionKind::Integer);
   EXPECT_EQ(presetField("predsearch.cost").choices, (std::vector<std::string>{"squared", "absolute"}));
-  const std::vector<std::string> sections{"hsv", "rhsv",       "argyros",  "goedeme-ransac", "goedeme-ekf",
-                                          "alv", "predsearch", "gradient", "rigid"};
+  const std::vector<std::string> sections{"hsv",         "rhsv", "argyros",    "goedeme-ransac",
+                                          "goedeme-ekf", "alv",  "predsearch", "gradient",
+                                          "rigid",       "ridf", "mfdid",      "minwarping"};
   EXPECT_EQ(presetSections(), sections);
 }
 

@@ -42,7 +42,7 @@ TEST(HomingVector, FailureCarriesReasonAndSizedFlags) {
 
 TEST(Registry, EveryNameMakesAMethodOfThatName) {
   const auto names = methodNames();
-  EXPECT_EQ(names.size(), 11u);
+  EXPECT_EQ(names.size(), 14u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   for (const auto& n : names) {
     const auto m = makeMethod(n);
@@ -76,7 +76,8 @@ TEST(MethodTable, EveryEntryIsCitedHasAnOptionsSectionAndAMotion) {
   std::set<std::string> sections;
   for (const auto& key : presetKeys()) sections.insert(key.substr(0, key.find('.')));
   const std::regex cited(
-      R"((Fang & Lyons 2018|Goedemé et al\. 2005|Schroeter & Newman 2008), section|HomingLab baseline)");
+      R"((Fang & Lyons 2018|Goedemé et al\. 2005|Schroeter & Newman 2008), section|HomingLab baseline|)"
+      R"(^(Zeil, Hofmann & Chahl 2003|Möller & Vardy 2006|Möller, Krzykawski & Gerstmayr 2010) \()");
   for (const auto& m : methodTable()) {
     EXPECT_TRUE(std::regex_search(m.citation, cited)) << m.name << ": " << m.citation;
     EXPECT_FALSE(m.summary.empty()) << m.name;

@@ -494,7 +494,8 @@ for method, cells in [("hsv", "{} {} - - - {} {t}"), ("rhsv", "{} {} - - - {} {t
                       ("goedeme-ransac", "{} {} {} {} {} {} {t}"), ("goedeme-ekf", "{} {} {} {} {} {} {t}"),
                       ("alv", "{} {} {} {} {} {} {t}"), ("predsearch", "{} {} {} {} {} {} {t}"),
                       ("grad-aw", "{} {} {} {} {} {} {t}"), ("grad-nw", "{} {} {} {} {} {} {t}"),
-                      ("grad-kw", "{} {} {} {} {} {} {t}"), ("rigid", "{} {} - - - {} {t}")]:
+                      ("grad-kw", "{} {} {} {} {} {} {t}"), ("rigid", "{} {} - - - {} {t}"),
+                      ("mfdid", "{} {} {} {} {} {} {t}"), ("minwarping", "{} {} {} {} {} {} {t}")]:
     labels = [c for tok, c in zip(cells.split(), ["cells", "failed", "aae", "median", "p90", "rr", "ms"]) if tok == "{}"]
     fig("eval.field.g_4_8." + method, "g_4_8 %s %s" % (method, cells), "field.g_4_8", same(), labels=labels)
 fig("eval.field.g_4_8.plots", "wrote field.csv, field.json and {} plot files", "field.g_4_8", same())

@@ -13,6 +13,7 @@
 #include "features/feature_option_tables.h"
 #include "homing/preset.h"
 #include "homing/preset_fields.h"
+#include "homing/registry.h"
 #include "playback/playback_option_table.h"
 #include "testing.h"
 #include "widgets/options_form.h"
@@ -65,7 +66,7 @@ TEST(OptionsPanel, ShowsEveryPresetFieldAndEverySection) {
     EXPECT_NE(p.findChild<QWidget*>(QString::fromStdString(f.name())), nullptr) << f.name();
   EXPECT_EQ(p.forms().size(), 3 + presetSections().size());
   EXPECT_EQ(p.validationError(), "");
-  EXPECT_EQ(editor<QComboBox>(p, "playback.method")->count(), 11);
+  EXPECT_EQ(editor<QComboBox>(p, "playback.method")->count(), static_cast<int>(drivableMethodNames().size()));
   EXPECT_EQ(editor<QDoubleSpinBox>(p, "hsv.tol_deg")->value(), 15.0);  // degrees shown
 }
 

@@ -135,8 +135,10 @@ TEST(ResultsTable, CsvHasHeaderAndParsesBackTheDirections) {
     EXPECT_DOUBLE_EQ(direction, rad2deg(rows[r].vector.direction));  // full precision
     EXPECT_EQ(rec[ResultsModel::Used].toInt(), rows[r].vector.used);
   }
+  int correspondence_methods = 0;
+  for (const auto& m : methodTable()) correspondence_methods += !m.whole_image;  // a strip is no panorama
   std::printf("[ measured ] %d of %zu methods ok\n", ok_rows, rows.size());
-  EXPECT_EQ(ok_rows, static_cast<int>(rows.size())) << "every method homes on this clean simulated pair";  // measured
+  EXPECT_EQ(ok_rows, correspondence_methods) << "every correspondence method homes on this clean simulated pair";
 }
 
 TEST(ResultsTable, CsvQuotesNotesAndLeavesUnknownsEmpty) {

@@ -89,7 +89,12 @@ struct WorkbenchFixture : ::testing::Test {
     const size_t n = coreMatchCount();
     EXPECT_GT(n, 0u);
     EXPECT_EQ(static_cast<size_t>(window->correspondenceView()->lineCount()), n);
-    EXPECT_EQ(window->resultsTable()->rowCount(), static_cast<int>(methodNames().size()));
+    // Every method the view allows: the whole-image ones only on panoramas.
+    const auto& ds = *window->workbench()->dataset();
+    size_t allowed = 0;
+    for (const auto& m : methodTable()) allowed += ds.views[0].kind == ViewKind::Panorama || !m.whole_image;
+    EXPECT_EQ(window->workbench()->methods().size(), allowed);
+    EXPECT_EQ(window->resultsTable()->rowCount(), static_cast<int>(allowed));
   }
 
   // Brings the dock holding `w` to the front of its tabs; the dock, or null for the central view.

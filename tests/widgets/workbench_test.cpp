@@ -61,7 +61,7 @@ TEST_F(WorkbenchFixture, LabStereoShowsEveryMatchAndEveryMethod) {
   EXPECT_EQ(window->resultsTable()->results()[1].method, "alv");
   window->workbench()->setMethods({});
   ASSERT_TRUE(again.wait(kWaitMs));
-  EXPECT_EQ(window->resultsTable()->rowCount(), static_cast<int>(methodNames().size()));
+  EXPECT_EQ(window->resultsTable()->rowCount(), static_cast<int>(window->workbench()->methods().size()));
 
   savePanel(window->correspondenceView(), "correspondences");
   savePanel(window->resultsTable(), "results");
@@ -280,7 +280,7 @@ TEST_F(WorkbenchFixture, ExportsWriteNonEmptyFiles) {
   EXPECT_TRUE(window->exportResults(csv));
   QFile f(csv);
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
-  EXPECT_EQ(f.readAll().count('\n'), static_cast<qsizetype>(methodNames().size() + 1));
+  EXPECT_EQ(f.readAll().count('\n'), static_cast<qsizetype>(window->workbench()->methods().size() + 1));
   // A bad target is reported, not fatal.
   EXPECT_FALSE(window->exportMap(q(tmp.path() / "no-such-dir" / "map.png")));
   EXPECT_FALSE(errors.isEmpty());

@@ -1,0 +1,91 @@
+#include "homing/holistic_methods.h"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "geometry/angles.h"
+#include "holistic/mfdid.h"
+
+namespace hl {
+
+namespace {
+
+struct Prepared {
+  HolisticImage home, current;
+};
+
+// Both panoramas prepared alike, or the failure that says why there are none.
+std::optional<Prepared> prepare(const HomingInput& in, const PanoramaPrep& prep, HomingVector* failed) {
+  const size_t n = in.matches.size();
+  if (!in.home_panorama || !in.current_panorama) {
+    *failed =
+        failure(HomingStatus::Degenerate, "needs the two views' panoramas (the view is no 360-degree panorama)", n);
+    return std::nullopt;
+  }
+  try {
+    Prepared p{preparePanorama(*in.home_panorama, prep), preparePanorama(*in.current_panorama, prep)};
+    if (p.home.pixels.size() != p.current.pixels.size()) {
+      *failed = failure(HomingStatus::Degenerate, "the home and current panoramas differ in size", n);
+      return std::nullopt;
+    }
+    return p;
+  } catch (const std::invalid_argument& e) {
+    *failed = failure(HomingStatus::Degenerate, e.what(), n);
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::string RidfOptions::check() const { return prep.check(); }
+
+std::string MfdidOptions::check() const { return prep.check(); }
+
+std::string MinWarpingOptions::check() const {
+  if (std::string e = prep.check(); !e.empty()) return e;
+  return search.check(prep.width);
+}
+
+HomingVector RidfMethod::run(const HomingInput& in) const {
+  HomingVector v;
+  const auto p = prepare(in, o_.prep, &v);
+  if (!p) return v;
+  const RidfMinimum m = ridfMinimum(rotationalIdf(p->home, p->current, o_.metric), p->home.step());
+  v.heading_change = m.heading_change;
+  v.has_direction = false;
+  return v;
+}
+
+HomingVector MfdidMethod::run(const HomingInput& in) const {
+  HomingVector v;
+  const auto p = prepare(in, o_.prep, &v);
+  if (!p) return v;
+  double turn = 0.0;  // wrap(theta_home - theta_current)
+  if (o_.use_compass && in.home_compass && in.current_compass) {
+    turn = wrap(*in.home_compass - *in.current_compass);
+  } else {
+    turn = ridfMinimum(rotationalIdf(p->home, p->current, o_.ridf_metric), p->home.step()).heading_change;
+    v.reason = "aligned by the RIDF (no compass in both views)";
+  }
+  const MfdidGradient g = mfdidGradient(p->home, alignToHome(p->current, turn));
+  if (!(std::hypot(g.gx, g.gy) > 1e-12))
+    return failure(HomingStatus::Degenerate, "the image distance has no gradient (at home?)", in.matches.size());
+  v.direction = wrap(g.direction() + turn);  // home frame -> current frame
+  v.heading_change = turn;
+  return v;
+}
+
+HomingVector MinWarpingMethod::run(const HomingInput& in) const {
+  HomingVector v;
+  const auto p = prepare(in, o_.prep, &v);
+  if (!p) return v;
+  if (const std::string e = o_.search.check(p->home.columns()); !e.empty())
+    return failure(HomingStatus::Degenerate, e, in.matches.size());
+  const MinWarpingResult r = minWarping(p->home, p->current, o_.search);
+  v.direction = r.home_direction;
+  v.heading_change = r.heading_change;
+  return v;
+}
+
+}  // namespace hl
