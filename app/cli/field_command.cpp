@@ -52,7 +52,7 @@ int runField(const std::vector<std::string>& args, Io io) {
       "rerun with the same arguments resumes there; the journal is removed once the outputs are written."};
   app.name(args.empty() ? "field" : args[0]);
   std::string dataset, home_text, preset, out, plot;
-  bool json = false, quiet = false, restart = false;
+  bool json = false, quiet = false, restart = false, catchment = false;
   LoadFlags load;
   FeatureFlags features;
   app.add_option("DATASET", dataset, "grid dataset folder")->required();
@@ -68,6 +68,9 @@ int runField(const std::vector<std::string>& args, Io io) {
                  "FILE-HOME-METHOD.svg/.png");
   app.add_flag("--restart", restart, "discard the journal of an earlier interrupted run instead of resuming it");
   app.add_flag("--json", json, "print the JSON summary instead of the table");
+  app.add_flag("--catchment", catchment,
+               "also print each home's catchment area: the cells whose walk returns and their area (always in the "
+               "JSON, and shaded in the plots)");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   addLoadOptions(app, load);
   GridFieldOptions o;
@@ -113,7 +116,7 @@ int runField(const std::vector<std::string>& args, Io io) {
              << "); summaries need all rows: join the shards with\n"
              << "  hominglab-cli merge --dataset " << dataset << " --out DIR SHARD_CSVS...\n";
     } else {
-      io.out << fieldTable(res.summaries) << "wrote " << out << ", " << res.json_path.string();
+      io.out << fieldTable(res.summaries, catchment) << "wrote " << out << ", " << res.json_path.string();
       if (res.plots > 0) io.out << " and " << res.plots << " plot files";
       io.out << "\n";
     }

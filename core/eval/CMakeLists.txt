@@ -4,6 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 # are in core/experiments.
 hominglab_add_library(hl_eval
   SOURCES
+    catchment.cpp
     experiment_output.cpp
     field_image.cpp
     field_option_tables.cpp

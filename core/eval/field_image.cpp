@@ -50,6 +50,8 @@ cv::Mat fieldQuiverImage(const std::vector<FieldRow>& rows, const Dataset& ds, c
 
   cell_px = static_cast<int>(std::lround(L.scale * std::min(g.spacing.x(), g.spacing.y())));  // as drawn
   const int thickness = std::max(1, cell_px / 20);
+  for (const Eigen::AlignedBox2d& b : L.catchment)  // the catchment area, under the arrows
+    cv::rectangle(img, pt(b.min()), pt(b.max()), cv::Scalar(220, 244, 227), cv::FILLED);
   for (const FieldArrow& a : L.arrows) {
     if (!a.direction) {
       cv::circle(img, pt(a.centre), std::max(2, cell_px / 16), cv::Scalar(153, 153, 153), cv::FILLED, cv::LINE_AA);

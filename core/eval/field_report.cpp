@@ -68,62 +68,6 @@ Eigen::Vector2d homePosition(const Dataset& ds, const std::string& home) {
   return {h->ground_truth->x, h->ground_truth->y};
 }
 
-// The grid cell nearest to p (clamped to the grid: beyond its edge the edge's images are nearest).
-GridCell nearestCell(const GridLayout& g, const Eigen::Vector2d& p) {
-  const auto axis = [](double v, double origin, double spacing, int n) {
-    const double k = std::round((v - origin) / spacing);
-    return static_cast<int>(std::clamp(k, 0.0, static_cast<double>(n - 1)));
-  };
-  return {axis(p.x(), g.origin.x(), g.spacing.x(), g.nx), axis(p.y(), g.origin.y(), g.spacing.y(), g.ny)};
-}
-
-void requireInside(const GridLayout& g, const FieldRow& r, const Dataset& ds) {
-  if (r.cell.i < 0 || r.cell.j < 0 || r.cell.i >= g.nx || r.cell.j >= g.ny)
-    throw std::invalid_argument("field rows: cell (" + std::to_string(r.cell.i) + ", " + std::to_string(r.cell.j) +
-                                ") of " + r.current + " lies outside the grid of dataset " + ds.root.string());
-}
-
-long long cellKey(const GridLayout& g, GridCell c) { return static_cast<long long>(c.j) * g.nx + c.i; }
-
-// The rows of one home and method by cell: as many entries as rows, whatever the grid's size.
-std::unordered_map<long long, std::optional<double>> cellDirections(const GridLayout& g,
-                                                                    const std::vector<const FieldRow*>& mine,
-                                                                    const Dataset& ds) {
-  std::unordered_map<long long, std::optional<double>> out;
-  out.reserve(mine.size());
-  for (const FieldRow* r : mine) {
-    requireInside(g, *r, ds);
-    out[cellKey(g, r->cell)] = r->direction;
-  }
-  return out;
-}
-
-// Share of the rows' cells from which walking along the field reaches home. A walk that
-// reaches a cell without a row (or a failed one, or home's own) is lost there.
-double returnRatio(const GridLayout& g, const std::vector<const FieldRow*>& starts, const Eigen::Vector2d& home,
-                   const ReturnRatioOptions& rr, const Dataset& ds) {
-  const auto field = cellDirections(g, starts, ds);
-  const double spacing = std::min(g.spacing.x(), g.spacing.y());
-  const double step = rr.step.value_or(spacing), radius = rr.radius.value_or(1.5 * spacing);
-  const int max_steps = rr.max_steps.value_or(2 * (g.nx + g.ny));
-  int returned = 0;
-  for (const FieldRow* r : starts) {
-    if (!r->direction) continue;  // the method gave nothing here: not even a start home counts
-    Eigen::Vector2d p = r->position;
-    for (int s = 0;; ++s) {
-      if ((p - home).norm() <= radius) {
-        ++returned;
-        break;
-      }
-      if (s == max_steps) break;
-      const auto it = field.find(cellKey(g, nearestCell(g, p)));
-      if (it == field.end() || !it->second) break;
-      p += step * Eigen::Vector2d(std::cos(*it->second), std::sin(*it->second));
-    }
-  }
-  return static_cast<double>(returned) / static_cast<double>(starts.size());
-}
-
 nlohmann::json scaledOrNull(const std::optional<double>& v, double scale = 1.0) {
   return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
 }
@@ -133,13 +77,6 @@ std::string cellText(const std::optional<double>& v, int decimals, double scale)
 }
 
 }  // namespace
-
-std::string ReturnRatioOptions::check() const {
-  if (step && !(std::isfinite(*step) && *step > 0)) return "step: must be > 0 m";
-  if (radius && !(std::isfinite(*radius) && *radius > 0)) return "radius: must be > 0 m";
-  if (max_steps && *max_steps < 1) return "max_steps: must be >= 1, got " + std::to_string(*max_steps);
-  return "";
-}
 
 std::vector<FieldSummary> summarizeField(const std::vector<FieldRow>& rows, const Dataset& ds,
                                          const ReturnRatioOptions& rr) {
@@ -181,7 +118,10 @@ std::vector<FieldSummary> summarizeField(const std::vector<FieldRow>& rows, cons
       s.aae_median = sum->median;
       s.aae_p90 = sum->p90;
     }
-    s.return_ratio = returnRatio(grid, mine, homePosition(ds, s.home), rr, ds);
+    const Catchment c = catchmentOf(grid, mine, homePosition(ds, s.home), rr, ds);
+    s.return_ratio = c.ratio();
+    s.catchment_cells = static_cast<int>(c.returned.size());
+    s.catchment_m2 = c.area_m2;
     out.push_back(std::move(s));
   }
   return out;
@@ -288,6 +228,8 @@ std::string fieldJson(const std::vector<FieldSummary>& sums, const Dataset& ds, 
                     {"aae_median_deg", scaledOrNull(s.aae_median, deg)},
                     {"aae_p90_deg", scaledOrNull(s.aae_p90, deg)},
                     {"return_ratio", scaledOrNull(s.return_ratio)},
+                    {"catchment_cells", s.catchment_cells},
+                    {"catchment_m2", s.catchment_m2},
                     {"mean_method_ms", s.mean_method_seconds * 1000.0}});
   const nlohmann::json j{{"program", std::string("hominglab-cli ") + kVersion},
                          {"dataset", ds.root.string()},
@@ -296,7 +238,7 @@ std::string fieldJson(const std::vector<FieldSummary>& sums, const Dataset& ds, 
   return j.dump(2) + "\n";
 }
 
-std::string fieldTable(const std::vector<FieldSummary>& sums) {
+std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment) {
   size_t home_w = 6, method_w = 8;
   for (const auto& s : sums) {
     home_w = std::max(home_w, s.home.size() + 2);
@@ -305,15 +247,19 @@ std::string fieldTable(const std::vector<FieldSummary>& sums) {
   std::ostringstream o;
   o << std::left << std::setw(static_cast<int>(home_w)) << "home" << std::setw(static_cast<int>(method_w)) << "method"
     << std::right << std::setw(7) << "cells" << std::setw(8) << "failed" << std::setw(10) << "aae_deg" << std::setw(12)
-    << "median_deg" << std::setw(9) << "p90_deg" << std::setw(14) << "return_ratio" << std::setw(11) << "method_ms"
-    << "\n";
+    << "median_deg" << std::setw(9) << "p90_deg" << std::setw(14) << "return_ratio" << std::setw(11) << "method_ms";
+  if (catchment) o << std::setw(17) << "catchment_cells" << std::setw(14) << "catchment_m2";
+  o << "\n";
   const double deg = rad2deg(1.0);
-  for (const auto& s : sums)
+  for (const auto& s : sums) {
     o << std::left << std::setw(static_cast<int>(home_w)) << s.home << std::setw(static_cast<int>(method_w)) << s.method
       << std::right << std::setw(7) << s.cells << std::setw(8) << s.failed << std::setw(10)
       << cellText(s.aae_mean, 1, deg) << std::setw(12) << cellText(s.aae_median, 1, deg) << std::setw(9)
       << cellText(s.aae_p90, 1, deg) << std::setw(14) << cellText(s.return_ratio, 3, 1.0) << std::setw(11)
-      << formatFixed(s.mean_method_seconds * 1000.0, 2) << "\n";
+      << formatFixed(s.mean_method_seconds * 1000.0, 2);
+    if (catchment) o << std::setw(17) << s.catchment_cells << std::setw(14) << formatFixed(s.catchment_m2, 2);
+    o << "\n";
+  }
   return o.str();
 }
 
@@ -352,7 +298,8 @@ FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset
   L.summary = summarizeField(own, ds, rr).front();
   const double deg = rad2deg(1.0);
   L.title = method + ", home " + home + ": AAE " + cellText(L.summary.aae_mean, 1, deg) + " deg (median " +
-            cellText(L.summary.aae_median, 1, deg) + "), RR " + cellText(L.summary.return_ratio, 2, 1.0);
+            cellText(L.summary.aae_median, 1, deg) + "), RR " + cellText(L.summary.return_ratio, 2, 1.0) +
+            ", catchment " + formatShort(L.summary.catchment_m2, 3) + " m2";
   L.home = homePosition(ds, home);
   // The cells that have rows, not the declared grid: a plot costs what the rows span.
   L.first = L.last = mine.front()->cell;
@@ -375,6 +322,11 @@ FieldPlotLayout fieldPlotLayout(const std::vector<FieldRow>& rows, const Dataset
   L.width = L.legend_x + legend_w;
   L.height = L.top + L.scale * L.area.sizes().y() + bottom;
   L.arrow_px = 0.8 * cell_px;
+  for (const GridCell& c : catchmentOf(g, mine, L.home, rr, ds).returned) {
+    Eigen::AlignedBox2d box(L.px(g.position(c) - half));
+    box.extend(L.px(g.position(c) + half));
+    L.catchment.push_back(box);
+  }
   for (const FieldRow* r : mine) {
     FieldArrow a;
     a.current = r->current;
@@ -419,6 +371,8 @@ std::string fieldQuiverSvg(const std::vector<FieldRow>& rows, const Dataset& ds,
   svg.text((lo.x() + hi.x()) / 2, L.height - 8, "x, y in m; arrow: homing direction, colour: its error",
            textStyle(10, SvgAnchor::Middle));
 
+  for (const Eigen::AlignedBox2d& b : L.catchment)  // the catchment area, under the arrows
+    svg.rect(b.min().x(), b.min().y(), b.sizes().x(), b.sizes().y(), fillStyle("#e3f4dc"));
   for (const FieldArrow& a : L.arrows) {
     if (!a.direction) {
       svg.circle(a.centre.x(), a.centre.y(), 2.0, fillStyle("#999999"));

@@ -27,17 +27,11 @@
 #include <opencv2/core/mat.hpp>
 
 #include "dataset/dataset.h"
+#include "eval/catchment.h"
 #include "eval/grid_field.h"
 #include "eval/vector_field.h"
 
 namespace hl {
-
-struct ReturnRatioOptions {
-  std::optional<double> step;    // m; default the smaller grid spacing
-  std::optional<double> radius;  // m; default 1.5 x the smaller grid spacing
-  std::optional<int> max_steps;  // default 2 (nx + ny)
-  std::string check() const;
-};
 
 struct FieldSummary {
   std::string home, method;
@@ -45,6 +39,8 @@ struct FieldSummary {
   int failed = 0;                                       // rows without a direction
   std::optional<double> aae_mean, aae_median, aae_p90;  // rad, over cells with a direction
   std::optional<double> return_ratio;                   // share of start cells that returned
+  int catchment_cells = 0;                              // start cells that returned (eval/catchment.h)
+  double catchment_m2 = 0.0;                            // their area: cells x spacing x spacing
   double mean_method_seconds = 0.0;
 };
 
@@ -73,7 +69,8 @@ std::vector<FieldRow> parseFieldRowsCsv(const std::string& text, const std::stri
 std::string fieldJson(const std::vector<FieldSummary>& sums, const Dataset& ds, const std::string& options_json);
 
 // Terminal table: home, method, cells, failed, AAE mean/median/p90 (deg), return ratio.
-std::string fieldTable(const std::vector<FieldSummary>& sums);
+// With `catchment`, two more columns: the cells that return and their area (eval/catchment.h).
+std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment = false);
 
 // Colour of an angular error (rad, clamped to [0, pi]): green (0) through yellow (90 deg) to
 // red (180 deg), as 8-bit RGB and as "#rrggbb".
@@ -89,17 +86,18 @@ struct FieldArrow {
   std::optional<double> direction, error;               // rad, world frame; none when failed
 };
 struct FieldPlotLayout {
-  FieldSummary summary;            // with default return-ratio options
-  std::string title;               // "METHOD, home HOME: AAE ..., RR ..."
-  Eigen::AlignedBox2d area;        // m, the rows' cells +- half a spacing, and home
-  GridCell first, last;            // the corners of the rows' cells (the axes' ticks)
-  Eigen::Vector2d home{0, 0};      // m
-  double scale = 1.0;              // px per m
-  double left = 0, top = 0;        // px, where area's (min x, max y) corner is drawn
-  double width = 0, height = 0;    // px, the whole figure
-  double legend_x = 0;             // px, left edge of the colour legend
-  double arrow_px = 0;             // px, arrow length
-  std::vector<FieldArrow> arrows;  // one per row of the home and method, by pair
+  FieldSummary summary;                        // with default return-ratio options
+  std::string title;                           // "METHOD, home HOME: AAE ..., RR ..."
+  Eigen::AlignedBox2d area;                    // m, the rows' cells +- half a spacing, and home
+  GridCell first, last;                        // the corners of the rows' cells (the axes' ticks)
+  Eigen::Vector2d home{0, 0};                  // m
+  double scale = 1.0;                          // px per m
+  double left = 0, top = 0;                    // px, where area's (min x, max y) corner is drawn
+  double width = 0, height = 0;                // px, the whole figure
+  double legend_x = 0;                         // px, left edge of the colour legend
+  double arrow_px = 0;                         // px, arrow length
+  std::vector<FieldArrow> arrows;              // one per row of the home and method, by pair
+  std::vector<Eigen::AlignedBox2d> catchment;  // px, the cells whose walk returns (shaded)
   Eigen::Vector2d px(const Eigen::Vector2d& world) const {
     return {left + scale * (world.x() - area.min().x()), top + scale * (area.max().y() - world.y())};
   }

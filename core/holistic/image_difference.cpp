@@ -96,6 +96,10 @@ RidfMinimum ridfMinimum(const std::vector<double>& curve, double step) {
   m.value = c;
   const double mean = std::accumulate(curve.begin(), curve.end(), 0.0) / w;
   m.depth = mean > 0 ? (mean - c) / mean : 0.0;
+  int left = 0, right = 0;
+  while (left + right < w - 1 && curve[size_t((k - left - 1 + 2 * w) % w)] >= curve[size_t((k - left + w) % w)]) ++left;
+  while (left + right < w - 1 && curve[size_t((k + right + 1) % w)] >= curve[size_t((k + right) % w)]) ++right;
+  m.catchment = (left + right) * step;
   return m;
 }
 

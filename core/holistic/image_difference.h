@@ -37,6 +37,9 @@ struct RidfMinimum {
   double heading_change = 0.0;  // rad, wrapped
   double value = 0.0;           // the curve's smallest sample
   double depth = 0.0;           // mean of the curve minus its minimum, over the mean (0 = flat)
+  // Rotational catchment area (rad): the width of the valley around the minimum, over which the
+  // curve rises without a dip on both sides (BoB robotics' navbench measure).
+  double catchment = 0.0;
 };
 RidfMinimum ridfMinimum(const std::vector<double>& curve, double step);
 

@@ -54,6 +54,7 @@ HomingVector RidfMethod::run(const HomingInput& in) const {
   const RidfMinimum m = ridfMinimum(rotationalIdf(p->home, p->current, o_.metric), p->home.step());
   v.heading_change = m.heading_change;
   v.has_direction = false;
+  v.reason = "rotational catchment " + std::to_string(static_cast<int>(std::lround(rad2deg(m.catchment)))) + " deg";
   return v;
 }
 

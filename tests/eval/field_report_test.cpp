@@ -142,6 +142,8 @@ TEST(FieldSummary, IdealFieldHasNoErrorAndAlwaysReturns) {
   EXPECT_NEAR(*sums[0].aae_mean, 0.0, 1e-12);
   EXPECT_NEAR(*sums[0].aae_p90, 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(*sums[0].return_ratio, 1.0);
+  EXPECT_EQ(sums[0].catchment_cells, 24);  // the catchment area: every cell, 1 m x 1 m each
+  EXPECT_DOUBLE_EQ(sums[0].catchment_m2, 24.0);
   EXPECT_NEAR(sums[0].mean_method_seconds, 0.002, 1e-15);
 }
 
@@ -152,6 +154,8 @@ TEST(FieldSummary, ReversedFieldReturnsOnlyFromWithinTheRadius) {
   EXPECT_NEAR(rad2deg(*sums[0].aae_median), 180.0, 1e-9);
   // Default radius 1.5 m: the 8 neighbours (1 and 1.41 m away) start inside it.
   EXPECT_DOUBLE_EQ(*sums[0].return_ratio, 8.0 / 24.0);
+  EXPECT_EQ(sums[0].catchment_cells, 8);
+  EXPECT_DOUBLE_EQ(sums[0].catchment_m2, 8.0);
   ReturnRatioOptions small;
   small.radius = 0.5;
   EXPECT_DOUBLE_EQ(
@@ -172,7 +176,7 @@ TEST(FieldSummary, KnownErrors) {
   EXPECT_NEAR(rad2deg(*s.aae_mean), 11.5, 1e-9);    // mean of 0..23
   EXPECT_NEAR(rad2deg(*s.aae_median), 11.5, 1e-9);  // between 11 and 12
   EXPECT_NEAR(rad2deg(*s.aae_p90), 20.7, 1e-9);     // 0.9 * 23 (linear interpolation)
-  EXPECT_DOUBLE_EQ(*s.return_ratio, 1.0);  // errors up to 23 degrees: every walk gets home
+  EXPECT_DOUBLE_EQ(*s.return_ratio, 1.0);           // errors up to 23 degrees: every walk gets home
 }
 
 // A 7 x 1 corridor with home in the middle: walks are easy to follow by hand.
@@ -318,6 +322,11 @@ TEST(FieldTable, OneLinePerSummary) {
   EXPECT_NE(t.find("10.0"), std::string::npos);  // AAE of alv
   EXPECT_NE(t.find("rigid"), std::string::npos);
   EXPECT_NE(t.find(" - "), std::string::npos);  // rigid has no AAE
+  EXPECT_EQ(t.find("catchment"), std::string::npos);
+  const std::string c = fieldTable(summarizeField(rows, ds, {}), true);
+  EXPECT_NE(c.find("catchment_cells  catchment_m2"), std::string::npos);
+  EXPECT_NE(c.find("   8          8.00"), std::string::npos) << c;  // alv: every cell returns
+  EXPECT_NE(c.find("   0          0.00"), std::string::npos) << c;  // rigid: none
 }
 
 TEST(ErrorColour, GreenToYellowToRed) {
@@ -384,6 +393,14 @@ TEST(FieldQuiver, SvgHasOneArrowPerDirectionPointingHome) {
   // The failed cell is a grey dot; the title carries the AAE.
   EXPECT_NE(svg.find(R"(r="2" fill="#999999")"), std::string::npos);
   EXPECT_NE(svg.find("alv, home g_1_2: AAE 10.0 deg"), std::string::npos);  // 180 / 18
+  // The catchment area: one shaded cell per start that returns, and its area in the title.
+  const auto s = summarizeField(rows, ds, {}).front();
+  size_t shaded = 0;
+  for (size_t at = svg.find("#e3f4dc"); at != std::string::npos; at = svg.find("#e3f4dc", at + 1)) ++shaded;
+  EXPECT_EQ(shaded, static_cast<size_t>(s.catchment_cells));
+  EXPECT_GT(s.catchment_cells, 0);
+  EXPECT_LT(s.catchment_cells, 19);  // the failed cell and the one pointing away do not return
+  EXPECT_NE(svg.find("catchment " + std::to_string(s.catchment_cells) + " m2"), std::string::npos);
   EXPECT_THROW(fieldQuiverSvg(rows, ds, "g_1_2", "rigid"), std::invalid_argument);
 }
 

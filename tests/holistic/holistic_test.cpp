@@ -87,6 +87,21 @@ TEST(Ridf, ExactRotationIsFoundAtItsColumn) {
   }
 }
 
+TEST(Ridf, RotationalCatchmentIsTheValleyAroundTheMinimum) {
+  // Minimum at 3; the curve rises to 1 on the left (0 dips again) and to 7 on the right.
+  const std::vector<double> curve{2, 4, 3, 0, 1, 2, 3, 4, 2, 1};
+  const RidfMinimum m = ridfMinimum(curve, 1.0);
+  EXPECT_DOUBLE_EQ(m.shift, 3.25);     // the parabola through 3, 0, 1
+  EXPECT_DOUBLE_EQ(m.catchment, 6.0);  // 2 steps left, 4 right
+  const std::vector<double> flat(8, 1.0);
+  EXPECT_DOUBLE_EQ(ridfMinimum(flat, 1.0).catchment, 7.0);  // never falls: the whole circle
+  // A real panorama: its own RIDF has one wide valley around 0.
+  const HolisticImage home = preparePanorama(pano({.x = 0.3}), {.width = 90});
+  const RidfMinimum self = ridfMinimum(rotationalIdf(home, home, IdfMetric::Rms), home.step());
+  EXPECT_GT(rad2deg(self.catchment), 20.0);
+  EXPECT_LE(self.catchment, kTwoPi);
+}
+
 TEST(Ridf, RenderedTurnInPlaceGivesTheHeadingChange) {
   const Pose home{.x = -0.4, .y = 0.5, .heading = 0.2};
   const HolisticImage h = preparePanorama(pano(home), {.width = 180});

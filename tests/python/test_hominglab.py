@@ -111,6 +111,23 @@ def test_home_vector_equals_the_clis(lab):
             assert v.distance_m == pytest.approx(row["distance_m"], abs=1e-9)
 
 
+def test_whole_image_methods_equal_the_clis():
+    room = hl.load_dataset(ROOM, compass_from_truth=True)
+    j = json.loads(cli("home", ROOM, "--home", "g_4_8", "--current", "g_1_2", "--method", "ridf,mfdid,minwarping",
+                       "--compass-from-truth", "--no-cache", "--json"))
+    for row in j["methods"]:
+        v = hl.home_vector(room, "g_4_8", "g_1_2", method=row["method"])
+        assert v.status == row["status"] == "ok"
+        assert v.heading_change_deg == pytest.approx(row["heading_change_deg"], abs=1e-9)
+        if row["method"] == "ridf":  # a visual compass: no direction
+            assert np.isnan(v.direction_deg) and row["direction_deg"] is None
+        else:
+            assert v.direction_deg == pytest.approx(row["direction_deg"], abs=1e-9)
+            assert v.errors["direction_deg"] == pytest.approx(row["error"]["direction_deg"], abs=1e-9)
+    # mfdid aligned by the compass taken from ground truth: the heading change is the true one.
+    assert j["methods"][1]["error"]["heading_change_deg"] == pytest.approx(0.0, abs=1e-9)
+
+
 def test_field_rows_are_the_clis(lab, tmp_path):
     rows = hl.field(lab, home="home", methods=["alv", "rigid"])
     out = tmp_path / "field.csv"
