@@ -8,6 +8,7 @@ hominglab_add_library(hl_holistic
     mfdid.cpp
     min_warping.cpp
     panorama.cpp
+    warping.cpp
   DEPS hl_geometry hl_dataset hl_jobs opencv_core opencv_imgproc)
 
 # MinWarping's search loop (directions x compass x columns x shifts) needs -O3 to be vectorised.

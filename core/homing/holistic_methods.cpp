@@ -42,6 +42,11 @@ std::string RidfOptions::check() const { return prep.check(); }
 
 std::string MfdidOptions::check() const { return prep.check(); }
 
+std::string WarpingOptions::check() const {
+  if (std::string e = prep.check(); !e.empty()) return e;
+  return search.check();
+}
+
 std::string MinWarpingOptions::check() const {
   if (std::string e = prep.check(); !e.empty()) return e;
   return search.check(prep.width);
@@ -84,6 +89,16 @@ HomingVector MinWarpingMethod::run(const HomingInput& in) const {
   if (const std::string e = o_.search.check(p->home.columns()); !e.empty())
     return failure(HomingStatus::Degenerate, e, in.matches.size());
   const MinWarpingResult r = minWarping(p->home, p->current, o_.search);
+  v.direction = r.home_direction;
+  v.heading_change = r.heading_change;
+  return v;
+}
+
+HomingVector WarpingMethod::run(const HomingInput& in) const {
+  HomingVector v;
+  const auto p = prepare(in, o_.prep, &v);
+  if (!p) return v;
+  const WarpingResult r = warping(p->home, p->current, o_.search);
   v.direction = r.home_direction;
   v.heading_change = r.heading_change;
   return v;

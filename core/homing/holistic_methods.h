@@ -11,6 +11,7 @@
 #include "holistic/image_difference.h"
 #include "holistic/min_warping.h"
 #include "holistic/panorama.h"
+#include "holistic/warping.h"
 #include "homing/homing_method.h"
 
 namespace hl {
@@ -34,6 +35,15 @@ struct MfdidOptions {
 struct MinWarpingOptions {
   PanoramaPrep prep{.width = 96};
   MinWarpingSearch search;
+  std::string check() const;
+};
+
+// 1D warping (Franz, Schölkopf, Mallot & Bülthoff 1998).
+struct WarpingOptions {
+  // The horizon ring: the middle fifth of the rows (the floor and ceiling near the robot
+  // change most with a step; in room-panorama all rows give 61 degrees AAE, this band 7.7).
+  PanoramaPrep prep{.width = 72, .sky_rows = 0.4, .ground_rows = 0.4};
+  WarpingSearch search;
   std::string check() const;
 };
 
@@ -71,6 +81,18 @@ class MinWarpingMethod : public HomingMethod {
 
  private:
   MinWarpingOptions o_;
+};
+
+class WarpingMethod : public HomingMethod {
+ public:
+  explicit WarpingMethod(WarpingOptions o = {}) : o_(o) {}
+  std::string name() const override { return "warping"; }
+
+ protected:
+  HomingVector run(const HomingInput& input) const override;
+
+ private:
+  WarpingOptions o_;
 };
 
 }  // namespace hl

@@ -33,6 +33,7 @@ struct HomingOptions {
   RigidOptions rigid;                   // "rigid"
   RidfOptions ridf;                     // "ridf"
   MfdidOptions mfdid;                   // "mfdid"
+  WarpingOptions warping;               // "warping"
   MinWarpingOptions minwarping;         // "minwarping"
   // Every section's check(), each message prefixed with its method name; empty if valid.
   std::string check() const;

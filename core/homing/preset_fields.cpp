@@ -70,6 +70,7 @@ void addGoedemeRansac(OptionTable<HomingOptions>& t, const std::string& s, Sub s
 const char* const kZeil = "Zeil, Hofmann & Chahl 2003";
 const char* const kMoellerVardy = "Möller & Vardy 2006";
 const char* const kMinWarping = "Möller, Krzykawski & Gerstmayr 2010";
+const char* const kFranz = "Franz, Schölkopf, Mallot & Bülthoff 1998";
 
 // The panorama preparation every whole-image method has (core/holistic/panorama.h).
 template <class Sub>
@@ -98,6 +99,17 @@ void addHolistic(OptionTable<HomingOptions>& t) {
          {.help = "align by the views' compasses when both have one (else by the RIDF)", .source = kMoellerVardy});
   m.enumeration("ridf_metric", HL_OPTION(o.mfdid.ridf_metric), idfMetricFromString, metrics,
                 {.help = "image difference of the RIDF alignment", .source = kZeil});
+  OptionTableBuilder<HomingOptions> f(t, "warping");
+  addPrep(
+      f, [](auto& o) -> auto& { return o.warping.prep; });
+  f.integer("direction_steps", HL_OPTION(o.warping.search.direction_steps),
+            {.help = "candidate travel directions", .source = kFranz}, 4, 4096);
+  f.integer("compass_steps", HL_OPTION(o.warping.search.compass_steps),
+            {.help = "candidate heading changes", .source = kFranz}, 4, 4096);
+  f.integer("distance_steps", HL_OPTION(o.warping.search.distance_steps),
+            {.help = "candidate ratios of travel to landmark distance", .source = kFranz}, 1, 1000);
+  f.number("max_ratio", HL_OPTION(o.warping.search.max_ratio),
+           {.help = "largest ratio of travel to landmark distance", .source = kFranz}, 0.01, 0.99);
   OptionTableBuilder<HomingOptions> w(t, "minwarping");
   addPrep(
       w, [](auto& o) -> auto& { return o.minwarping.prep; });

@@ -114,12 +114,12 @@ TEST(MethodsCommand, PrintsTheMethodTable) {
   // Every --method reads the table: a name it lacks is refused before any work, naming the
   // known ones; so is a list that names nothing.
   const std::vector<std::vector<std::string>> unknown = {
-      {"home", lab(), "--home", "home", "--current", "g_0_1", "--method", "hsv,warping", "--no-cache"},
-      {"field", lab(), "--home", "home", "--method", "hsv,warping", "--no-cache", "--out", "f.csv"}};
+      {"home", lab(), "--home", "home", "--current", "g_0_1", "--method", "hsv,sonar-only", "--no-cache"},
+      {"field", lab(), "--home", "home", "--method", "hsv,sonar-only", "--no-cache", "--out", "f.csv"}};
   for (const auto& args : unknown) {
     r = cli(args);
     EXPECT_EQ(r.code, 2) << args[0];
-    EXPECT_NE(r.err.find("unknown homing method 'warping'"), std::string::npos) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("unknown homing method 'sonar-only'"), std::string::npos) << args[0] << ": " << r.err;
     EXPECT_NE(r.err.find("grad-kw"), std::string::npos) << args[0] << ": " << r.err;
   }
   r = cli({"home", lab(), "--home", "home", "--current", "g_0_1", "--method", ",", "--no-cache"});

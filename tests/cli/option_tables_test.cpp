@@ -67,8 +67,8 @@ TEST(OptionTables, EveryStructFieldHasARow) {
   EXPECT_EQ(memberCount<MotionNoise>(), 3);
   EXPECT_EQ(rowsIn(playbackOptionTable(), "motion"), 3);
   // HomingOptions: one section per member.
-  EXPECT_EQ(memberCount<HomingOptions>(), 12);
-  EXPECT_EQ(static_cast<int>(presetSections().size()), 12);
+  EXPECT_EQ(memberCount<HomingOptions>(), 13);
+  EXPECT_EQ(static_cast<int>(presetSections().size()), 13);
   const auto& h = presetFields();
   // hsv: 8 own members (ransac aside) + RigidRansacOptions' 5.
   EXPECT_EQ(memberCount<HsvOptions>(), 9);

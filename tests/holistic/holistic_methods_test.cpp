@@ -22,7 +22,7 @@ HomingInput panoramaInput(const Pose& home, const Pose& cur) {
 }
 
 TEST(HolisticMethods, NeedPanoramas) {
-  for (const char* name : {"ridf", "mfdid", "minwarping"}) {
+  for (const char* name : {"ridf", "mfdid", "warping", "minwarping"}) {
     const HomingVector v = makeMethod(name)->compute(HomingInput{});
     EXPECT_EQ(v.status, HomingStatus::Degenerate) << name;
     EXPECT_NE(v.reason.find("panorama"), std::string::npos) << v.reason;
@@ -35,8 +35,8 @@ TEST(HolisticMethods, GiveDirectionAndHeadingAgainstTruth) {
   in.home_compass = home.heading;  // mfdid aligns by the compass when both views have one
   in.current_compass = cur.heading;
   const HomingTruth truth = homingTruth(cur, home);
-  const auto rows = runMethods(in, {"ridf", "mfdid", "minwarping"}, {}, truth);
-  ASSERT_EQ(rows.size(), 3u);
+  const auto rows = runMethods(in, {"ridf", "mfdid", "minwarping", "warping"}, {}, truth);
+  ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) ASSERT_TRUE(r.vector.ok()) << r.method << ": " << r.vector.reason;
   // ridf: a visual compass, no direction and so no direction error.
   EXPECT_FALSE(rows[0].vector.has_direction);
@@ -46,6 +46,8 @@ TEST(HolisticMethods, GiveDirectionAndHeadingAgainstTruth) {
   EXPECT_LT(rad2deg(*rows[1].errors->heading_change), 1e-9);  // the compass it was given
   EXPECT_LT(rad2deg(*rows[2].errors->direction), 20.0);
   EXPECT_LT(rad2deg(*rows[2].errors->heading_change), 8.0);
+  EXPECT_LT(rad2deg(*rows[3].errors->direction), 30.0);  // warping: equal distances assumed, in a room
+  EXPECT_LT(rad2deg(*rows[3].errors->heading_change), 10.0);
 }
 
 TEST(HolisticMethods, RidfIsACompassNearHome) {

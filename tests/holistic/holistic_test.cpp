@@ -11,6 +11,7 @@
 #include "holistic/mfdid.h"
 #include "holistic/min_warping.h"
 #include "holistic/panorama.h"
+#include "holistic/warping.h"
 #include "sim/render.h"
 #include "sim/views.h"
 #include "sim/world.h"
@@ -138,6 +139,33 @@ TEST(MinWarping, SameAnswerForAnyThreadCountAndChecksItsOptions) {
   EXPECT_EQ(a.score, b.score);
   EXPECT_NE(MinWarpingSearch{.direction_steps = 50}.check(96), "");
   EXPECT_THROW(minWarping(h, c, {.compass_steps = 40}), std::invalid_argument);
+}
+
+TEST(Warping, ExactForEqualDistancesAndCloseInTheRoom) {
+  // A ring of landmarks at one distance: a painted cylinder of radius 1 around home, seen
+  // from 0.4 m away after a turn. The prediction model is exact there.
+  const int w = 180;
+  const auto paint = [](double world) { return 0.5 + 0.3 * std::sin(3 * world) + 0.2 * std::cos(7 * world); };
+  const auto view = [&](double x, double y, double heading) {
+    HolisticImage h;
+    h.pixels = cv::Mat(4, w, CV_32F);
+    h.bearing0 = 0.0;
+    for (int j = 0; j < w; ++j) {
+      const double b = heading + j * kTwoPi / w;  // world bearing of the column's ray
+      // Where that ray from (x, y) meets the unit circle.
+      const double dx = std::cos(b), dy = std::sin(b), p = x * dx + y * dy;
+      const double t = -p + std::sqrt(p * p - (x * x + y * y - 1));
+      for (int r = 0; r < 4; ++r)
+        h.pixels.at<float>(r, j) = static_cast<float>(paint(std::atan2(y + t * dy, x + t * dx)));
+    }
+    return h;
+  };
+  const HolisticImage home = view(0, 0, 0.3), cur = view(0.4 * std::cos(2.0), 0.4 * std::sin(2.0), -0.5);
+  const WarpingResult r = warping(home, cur, {.direction_steps = 90, .compass_steps = 180, .distance_steps = 9});
+  EXPECT_LT(rad2deg(angleError(r.heading_change, 0.3 - -0.5)), 2.1);
+  EXPECT_LT(rad2deg(angleError(r.home_direction, wrap(2.0 + kPi + 0.5))), 4.1);  // home frame is 0.3
+  EXPECT_NEAR(r.ratio, 0.4, 0.051);
+  EXPECT_THROW(warping(home, cur, {.max_ratio = 1.0}), std::invalid_argument);
 }
 
 TEST(Mfdid, DescendsTowardsHomeWhenAligned) {

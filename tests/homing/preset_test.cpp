@@ -68,7 +68,7 @@ TEST(Preset, ErrorsNameFileLineAndField) {
   expectError(std::string(kHeader) + "hsv:\n  tol_deg: fifteen\n", 4, "hsv.tol_deg", "expected a finite number");
   expectError(std::string(kHeader) + "rhsv:\n  g_c: 1.5\n", 3, "rhsv", "g_c must be in (0, 1]");
   expectError(std::string(kHeader) + "rhsv:\n  tilt_model: tilted\n", 4, "rhsv.tilt_model", "level, paper-eq6");
-  expectError(std::string(kHeader) + "warping:\n  x: 1\n", 3, "warping", "unknown section");
+  expectError(std::string(kHeader) + "sonar-only:\n  x: 1\n", 3, "sonar-only", "unknown section");
   expectError("format: something-else\nversion: 1\n", 1, "format", "hominglab-preset");
   expectError("format: hominglab-preset\nversion: 2\n", 2, "version", "unsupported version 2");
   expectError("version: 1\n", 1, "format", "missing");

@@ -42,7 +42,7 @@ TEST(HomingVector, FailureCarriesReasonAndSizedFlags) {
 
 TEST(Registry, EveryNameMakesAMethodOfThatName) {
   const auto names = methodNames();
-  EXPECT_EQ(names.size(), 14u);
+  EXPECT_EQ(names.size(), 15u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   for (const auto& n : names) {
     const auto m = makeMethod(n);
@@ -53,10 +53,10 @@ TEST(Registry, EveryNameMakesAMethodOfThatName) {
 
 TEST(Registry, UnknownNamesAndInvalidOptionsThrowWithAMessage) {
   try {
-    makeMethod("warping");
+    makeMethod("sonar-only");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown homing method 'warping'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("unknown homing method 'sonar-only'"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("grad-kw"), std::string::npos);
   }
   HomingOptions o;
@@ -77,7 +77,7 @@ TEST(MethodTable, EveryEntryIsCitedHasAnOptionsSectionAndAMotion) {
   for (const auto& key : presetKeys()) sections.insert(key.substr(0, key.find('.')));
   const std::regex cited(
       R"((Fang & Lyons 2018|Goedemé et al\. 2005|Schroeter & Newman 2008), section|HomingLab baseline|)"
-      R"(^(Zeil, Hofmann & Chahl 2003|Möller & Vardy 2006|Möller, Krzykawski & Gerstmayr 2010) \()");
+      R"(^(Zeil, Hofmann & Chahl 2003|Möller & Vardy 2006|Franz, Schölkopf, Mallot & Bülthoff 1998|Möller, Krzykawski & Gerstmayr 2010) \()");
   for (const auto& m : methodTable()) {
     EXPECT_TRUE(std::regex_search(m.citation, cited)) << m.name << ": " << m.citation;
     EXPECT_FALSE(m.summary.empty()) << m.name;
@@ -91,7 +91,7 @@ TEST(MethodTable, EveryEntryIsCitedHasAnOptionsSectionAndAMotion) {
   EXPECT_EQ(methodInfo("goedeme-ekf").motion, MotionKind::Structure);
   for (const char* n : {"argyros", "goedeme-ransac", "alv", "predsearch", "grad-aw", "grad-nw", "grad-kw"})
     EXPECT_EQ(methodInfo(n).motion, MotionKind::BearingOnly) << n;
-  EXPECT_THROW(methodInfo("warping"), std::invalid_argument);
+  EXPECT_THROW(methodInfo("sonar-only"), std::invalid_argument);
   EXPECT_EQ(methodNamesText().substr(0, 9), "hsv, rhsv");
 }
 

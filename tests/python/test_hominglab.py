@@ -63,8 +63,8 @@ def test_errors_are_python_exceptions_with_the_same_messages(lab, tmp_path):
     with pytest.raises(hl.DatasetError, match="dataset.yaml"):
         hl.load_dataset(str(tmp_path))
     assert issubclass(hl.DatasetError, ValueError)
-    with pytest.raises(ValueError, match="unknown homing method 'warping'"):
-        hl.home_vector(lab, "home", "g_0_0", method="warping")
+    with pytest.raises(ValueError, match="unknown homing method 'sonar-only'"):
+        hl.home_vector(lab, "home", "g_0_0", method="sonar-only")
     with pytest.raises(ValueError, match="unknown option 'match.ratoi'"):
         hl.match(lab, "home", "g_0_0", options={"match.ratoi": 0.8})
 

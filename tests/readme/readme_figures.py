@@ -495,14 +495,15 @@ for method, cells in [("hsv", "{} {} - - - {} {t}"), ("rhsv", "{} {} - - - {} {t
                       ("alv", "{} {} {} {} {} {} {t}"), ("predsearch", "{} {} {} {} {} {} {t}"),
                       ("grad-aw", "{} {} {} {} {} {} {t}"), ("grad-nw", "{} {} {} {} {} {} {t}"),
                       ("grad-kw", "{} {} {} {} {} {} {t}"), ("rigid", "{} {} - - - {} {t}"),
-                      ("mfdid", "{} {} {} {} {} {} {t}"), ("minwarping", "{} {} {} {} {} {} {t}")]:
+                      ("mfdid", "{} {} {} {} {} {} {t}"), ("warping", "{} {} {} {} {} {} {t}"),
+                      ("minwarping", "{} {} {} {} {} {} {t}")]:
     labels = [c for tok, c in zip(cells.split(), ["cells", "failed", "aae", "median", "p90", "rr", "ms"]) if tok == "{}"]
     fig("eval.field.g_4_8." + method, "g_4_8 %s %s" % (method, cells), "field.g_4_8", same(), labels=labels)
 fig("eval.field.g_4_8.plots", "wrote field.csv, field.json and {} plot files", "field.g_4_8", same())
 run("field.catchment", "fast", "field", "{src}/datasets/room-panorama", "--home", "g_5_8,g_0_0", "--method",
-    "alv,argyros,mfdid,minwarping", "--catchment", "--out", "c.csv", "--threads", "{threads}")
+    "alv,argyros,mfdid,warping,minwarping", "--catchment", "--out", "c.csv", "--threads", "{threads}")
 for home in ["g_5_8", "g_0_0"]:
-    for method in ["alv", "argyros", "mfdid", "minwarping"]:
+    for method in ["alv", "argyros", "mfdid", "warping", "minwarping"]:
         fig("eval.field.catchment.%s.%s" % (home, method), "%s %s {} {} {} {} {} {} {t} {} {}" % (home, method),
             "field.catchment", same(), labels=["cells", "failed", "aae", "median", "p90", "rr", "catchment_cells",
                                                "catchment_m2"])
