@@ -230,6 +230,9 @@ std::string gridFieldFingerprint(const Dataset& ds, const std::vector<std::strin
     if (s.cell) f << ' ' << s.cell->i << ',' << s.cell->j;
     if (s.ground_truth)
       f << ' ' << exact(s.ground_truth->x) << ',' << exact(s.ground_truth->y) << ',' << exact(s.ground_truth->heading);
+    // The sensors the methods read, which load options can replace (--compass-from-truth).
+    if (s.compass) f << " compass " << exact(*s.compass);
+    if (s.imu) f << " imu " << exact(s.imu->roll) << ',' << exact(s.imu->pitch);
     for (const ViewFiles& v : s.views) f << ' ' << v.image << ' ' << v.depth;
     f << '\n';
   }

@@ -332,6 +332,14 @@ TEST_F(GridFieldTest, FingerprintNamesTheComputation) {
   EXPECT_NE(base, gridFieldFingerprint(*room_, {kRoomHome}, shard));
   EXPECT_NE(base, gridFieldFingerprint(*room_, {"g_0_0"}, o));
   EXPECT_NE(base, gridFieldFingerprint(*lab_, {kRoomHome}, o));
+  // Other sensor readings (--compass-from-truth, --imu-from-truth replace them) are another
+  // computation: room-panorama's compass is exact, so take it away instead.
+  Dataset no_compass = *room_;
+  for (Snapshot& s : no_compass.snapshots) s.compass.reset();
+  EXPECT_NE(base, gridFieldFingerprint(no_compass, {kRoomHome}, o));
+  Dataset other_imu = *room_;
+  other_imu.snapshots[3].imu = Tilt{0.01, -0.02};
+  EXPECT_NE(base, gridFieldFingerprint(other_imu, {kRoomHome}, o));
 }
 
 TEST_F(GridFieldTest, BadInputIsNamed) {
