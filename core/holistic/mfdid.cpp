@@ -7,12 +7,13 @@
 
 namespace hl {
 
-HolisticImage alignToHome(const HolisticImage& current, double heading_change) {
+HolisticImage alignToHome(const HolisticImage& current, double heading_change, double* applied) {
   // Current column j shows what home column j - k shows (k = heading_change / step), so the
   // aligned image's column j is current column j + k.
   HolisticImage out = current;
   const int k = static_cast<int>(std::lround(wrap(heading_change) / current.step()));
   out.pixels = rotateColumns(current.pixels, -k);
+  if (applied) *applied = k * current.step();
   return out;
 }
 

@@ -13,8 +13,8 @@
 namespace hl {
 
 // The current image turned into the home's orientation, given heading_change =
-// wrap(theta_home - theta_current) (rounded to whole columns).
-HolisticImage alignToHome(const HolisticImage& current, double heading_change);
+// wrap(theta_home - theta_current), rounded to whole columns; `applied` gets the rounded turn.
+HolisticImage alignToHome(const HolisticImage& current, double heading_change, double* applied = nullptr);
 
 struct MfdidGradient {
   double gx = 0.0, gy = 0.0;  // dE/dx, dE/dy in the home frame (arbitrary scale)

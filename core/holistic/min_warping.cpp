@@ -43,6 +43,7 @@ std::string MinWarpingSearch::check(int cols) const {
   if (cols > 0 && (cols % direction_steps != 0 || cols % compass_steps != 0))
     return "the image width (" + std::to_string(cols) + " columns) must be a multiple of direction_steps (" +
            std::to_string(direction_steps) + ") and compass_steps (" + std::to_string(compass_steps) + ")";
+  if (cols > 1440) return "at most 1440 columns (the distance tables grow with the square: 160 MB there)";
   if (scale_planes < 1 || scale_planes > 64) return "scale_planes must be 1..64";
   if (!(max_scale >= 1.0 && max_scale <= 10.0)) return "max_scale must be in [1, 10]";
   if (threads < 0) return "threads must be >= 0";
@@ -114,7 +115,8 @@ MinWarpingResult minWarping(const HolisticImage& home, const HolisticImage& curr
         table[size_t(kp) * per_k + size_t(j) * per_j + size_t(r) * len + u] = lowest;
       }
   });
-  // Plane of each (a, d): a = j - beta in columns, d = x - theta; -1 where the movement rules d out.
+  // Plane of each (a, d): a = home bearing - beta in columns, d = current bearing - home bearing
+  // (both in the home frame); -1 where the movement rules d out.
   std::vector<int> plane_of(size_t(w) * (w + 1), -1);
   const double step = kTwoPi / w;
   for (int a = 0; a < w; ++a)

@@ -27,6 +27,9 @@ HolisticImage preparePanorama(const View& view, const PanoramaPrep& prep) {
     throw std::invalid_argument("view '" + view.spec.name + "' is a " + toString(view.spec.kind) +
                                 "; the whole-image methods need a 360-degree panorama");
   if (view.image.empty()) throw std::invalid_argument("view '" + view.spec.name + "' has no image");
+  if ((view.image.channels() != 1 && view.image.channels() != 3) ||
+      (view.image.depth() != CV_8U && view.image.depth() != CV_16U))
+    throw std::invalid_argument("view '" + view.spec.name + "': expected an 8- or 16-bit grey or BGR image");
   const PanoramaModel& model = view.spec.panorama;
   cv::Mat grey;
   if (view.image.channels() == 3)
@@ -53,7 +56,7 @@ HolisticImage preparePanorama(const View& view, const PanoramaPrep& prep) {
     cv::resize(grey, grey, {w, h}, 0, 0, (w < grey.cols && h <= grey.rows) ? cv::INTER_AREA : cv::INTER_LINEAR);
     horizon = (horizon + 0.5) * sy - 0.5;
   }
-  const int top = static_cast<int>(std::lround(prep.sky_rows * h));
+  const int top = std::min(static_cast<int>(std::lround(prep.sky_rows * h)), h - 1);  // at least one row
   const int bottom = static_cast<int>(std::lround(prep.ground_rows * h));
   HolisticImage out;
   out.pixels = grey.rowRange(top, std::max(top + 1, h - bottom)).clone();

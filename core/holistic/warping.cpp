@@ -52,6 +52,7 @@ WarpingResult warping(const HolisticImage& home, const HolisticImage& current, c
   struct Best {
     double score = std::numeric_limits<double>::infinity();
     int n = 0, k = 0;
+    double total = 0;  // of every candidate of this direction
   };
   std::vector<Best> best(size_t(s.direction_steps));
   parallelFor(s.direction_steps, s.threads, [&](int m) {
@@ -74,7 +75,12 @@ WarpingResult warping(const HolisticImage& home, const HolisticImage& current, c
           sum += d * d;
         }
         Best& b = best[size_t(m)];
-        if (sum < b.score) b = {sum, n, k};
+        b.total += sum;
+        if (sum < b.score) {
+          b.score = sum;
+          b.n = n;
+          b.k = k;
+        }
       }
     }
   });
@@ -88,6 +94,9 @@ WarpingResult warping(const HolisticImage& home, const HolisticImage& current, c
   r.home_direction = wrap(beta + kPi + r.heading_change);
   r.ratio = s.max_ratio * b.k / s.distance_steps;
   r.score = b.score / w;
+  double total = 0;
+  for (const Best& d : best) total += d.total;
+  r.mean_score = total / (double(s.direction_steps) * s.compass_steps * s.distance_steps * w);
   return r;
 }
 

@@ -27,6 +27,7 @@ struct WarpingResult {
   double heading_change = 0.0;  // rad, wrap(theta_home - theta_current)
   double ratio = 0.0;           // the best rho
   double score = 0.0;           // its mean squared difference of the rings
+  double mean_score = 0.0;      // the same over every candidate (how distinct the best one is)
 };
 
 // Throws std::invalid_argument for invalid options or images of different widths.

@@ -25,8 +25,9 @@ std::optional<Prepared> prepare(const HomingInput& in, const PanoramaPrep& prep,
   }
   try {
     Prepared p{preparePanorama(*in.home_panorama, prep), preparePanorama(*in.current_panorama, prep)};
-    if (p.home.pixels.size() != p.current.pixels.size()) {
-      *failed = failure(HomingStatus::Degenerate, "the home and current panoramas differ in size", n);
+    if (p.home.pixels.size() != p.current.pixels.size() ||
+        std::abs(wrap(p.home.bearing0 - p.current.bearing0)) > 1e-9) {
+      *failed = failure(HomingStatus::Degenerate, "the home and current panoramas differ in size or orientation", n);
       return std::nullopt;
     }
     return p;
@@ -57,6 +58,9 @@ HomingVector RidfMethod::run(const HomingInput& in) const {
   const auto p = prepare(in, o_.prep, &v);
   if (!p) return v;
   const RidfMinimum m = ridfMinimum(rotationalIdf(p->home, p->current, o_.metric), p->home.step());
+  if (!(m.depth > 0))
+    return failure(HomingStatus::Degenerate, "the image difference does not change with rotation (flat images?)",
+                   in.matches.size());
   v.heading_change = m.heading_change;
   v.has_direction = false;
   v.reason = "rotational catchment " + std::to_string(static_cast<int>(std::lround(rad2deg(m.catchment)))) + " deg";
@@ -74,10 +78,11 @@ HomingVector MfdidMethod::run(const HomingInput& in) const {
     turn = ridfMinimum(rotationalIdf(p->home, p->current, o_.ridf_metric), p->home.step()).heading_change;
     v.reason = "aligned by the RIDF (no compass in both views)";
   }
-  const MfdidGradient g = mfdidGradient(p->home, alignToHome(p->current, turn));
+  double applied = 0.0;  // the turn rounded to whole columns, as the image was turned
+  const MfdidGradient g = mfdidGradient(p->home, alignToHome(p->current, turn, &applied));
   if (!(std::hypot(g.gx, g.gy) > 1e-12))
     return failure(HomingStatus::Degenerate, "the image distance has no gradient (at home?)", in.matches.size());
-  v.direction = wrap(g.direction() + turn);  // home frame -> current frame
+  v.direction = wrap(g.direction() + applied);  // home frame -> current frame
   v.heading_change = turn;
   return v;
 }
@@ -89,6 +94,8 @@ HomingVector MinWarpingMethod::run(const HomingInput& in) const {
   if (const std::string e = o_.search.check(p->home.columns()); !e.empty())
     return failure(HomingStatus::Degenerate, e, in.matches.size());
   const MinWarpingResult r = minWarping(p->home, p->current, o_.search);
+  if (!(r.score < r.mean_score))
+    return failure(HomingStatus::Degenerate, "every direction and turn fits alike (flat images?)", in.matches.size());
   v.direction = r.home_direction;
   v.heading_change = r.heading_change;
   return v;
@@ -99,6 +106,8 @@ HomingVector WarpingMethod::run(const HomingInput& in) const {
   const auto p = prepare(in, o_.prep, &v);
   if (!p) return v;
   const WarpingResult r = warping(p->home, p->current, o_.search);
+  if (!(r.mean_score > 1e-12 && r.score < r.mean_score))  // grey levels in [0, 1]: 1e-12 is rounding noise
+    return failure(HomingStatus::Degenerate, "every prediction fits alike (flat images?)", in.matches.size());
   v.direction = r.home_direction;
   v.heading_change = r.heading_change;
   return v;

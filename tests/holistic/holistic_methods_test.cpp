@@ -1,6 +1,7 @@
 // The whole-image methods through the method table: what they need from HomingInput, what
 // they return, and how their options are checked.
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include "geometry/angles.h"
 #include "homing/comparison.h"
@@ -27,6 +28,23 @@ TEST(HolisticMethods, NeedPanoramas) {
     EXPECT_EQ(v.status, HomingStatus::Degenerate) << name;
     EXPECT_NE(v.reason.find("panorama"), std::string::npos) << v.reason;
   }
+}
+
+TEST(HolisticMethods, FlatOrMismatchedImagesAreDegenerateNotArbitrary) {
+  HomingInput flat;
+  View v;
+  v.spec = simPanoramaSpec(96, 20);
+  v.image = cv::Mat(20, 96, CV_8UC3, cv::Scalar(90, 100, 110));
+  flat.home_panorama = flat.current_panorama = v;
+  for (const char* name : {"ridf", "mfdid", "warping", "minwarping"})
+    EXPECT_EQ(makeMethod(name)->compute(flat).status, HomingStatus::Degenerate) << name;
+  HomingInput turned = flat;  // the same size, another orientation of column 0
+  turned.current_panorama->spec.panorama.azimuth_left += 0.1;
+  const HomingVector t = makeMethod("minwarping")->compute(turned);
+  EXPECT_NE(t.reason.find("orientation"), std::string::npos) << t.reason;
+  HomingInput odd = flat;  // two channels: refused, not read as grey
+  odd.home_panorama->image = cv::Mat(20, 96, CV_8UC2, cv::Scalar(1, 2));
+  EXPECT_NE(makeMethod("ridf")->compute(odd).reason.find("grey or BGR"), std::string::npos);
 }
 
 TEST(HolisticMethods, GiveDirectionAndHeadingAgainstTruth) {
