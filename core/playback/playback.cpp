@@ -180,6 +180,10 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     in.sonar_config = env.sonarConfig();
     in.previous_distance = previous_distance;
     in.step = k;
+    if (home.view.spec.kind == ViewKind::Panorama && obs.view.spec.kind == ViewKind::Panorama) {
+      in.home_panorama = home.view;  // the whole-image methods compare the images themselves
+      in.current_panorama = obs.view;
+    }
     // Wide-baseline matching every step, or once per tracked run (again while a tracked
     // method has not started: nothing else can start it).
     const bool started = tracked && tracker.started() && (ekf ? ekf->started() : failures == 0);

@@ -77,6 +77,20 @@ TEST(Playback, HsvConvergesInTheLab) {
   for (const auto& s : r.steps) EXPECT_NEAR(s.error, distance(s.pose, home), 1e-12);
 }
 
+TEST(Playback, WholeImageMethodsHomeOnTheirOwnPanoramas) {
+  // No features used: MinWarping and warping compare the rendered panoramas themselves.
+  const WorldEnvironment room = world("room-grid", simPanoramaSpec(144, 30));
+  const Pose home{.x = 0.0, .y = 0.0, .heading = 0.0}, start{.x = 0.9, .y = 1.5, .heading = deg2rad(120.0)};
+  for (const char* method : {"minwarping", "warping"}) {
+    const PlaybackRun r = run(room, home, start, options(method, 20));
+    SCOPED_TRACE(method);
+    ASSERT_FALSE(r.steps.empty());
+    EXPECT_EQ(r.steps[0].vector.status, HomingStatus::Ok) << r.steps[0].vector.reason;
+    EXPECT_LT(r.final_error, 0.5) << r.stop_reason;  // from 1.75 m
+  }
+  EXPECT_THROW(run(room, home, start, options("ridf", 5)), std::invalid_argument);  // a compass cannot drive
+}
+
 TEST(Playback, RhsvSonarAvoidsTheBarrierHsvHits) {
   // Home south of the east barrier's end, start north-east of it: the straight line clips
   // the end of the barrier (Fang & Lyons 2018 Fig. 6 in small).
