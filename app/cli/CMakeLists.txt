@@ -22,6 +22,7 @@ hominglab_add_library(hl_cli INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}
     options_command.cpp
     parse.cpp
     playback_command.cpp
+    route_command.cpp
     progress.cpp
     simulate_command.cpp
     snapshot_lookup.cpp

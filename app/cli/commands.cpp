@@ -40,6 +40,7 @@ const Command kCommands[] = {
     {"bench", "measure speed and quality (bench features, bench field)", runBench, benchChildren},
     {"field", "homing vector fields over a grid database: AAE, return ratio, quiver plots", runField},
     {"playback", "playback in a synthetic world or on a grid database", runPlayback},
+    {"route", "route following by perfect memory: on a route database, or closed loop in a world", runRoute},
     {"experiment", "run one of the papers' experiments (rhsv-tilt, bon-fields, ...)", runExperiment,
      experimentChildren},
     {"merge", "join the shards of a field or experiment run (--shard K/N) into one result", runMerge},

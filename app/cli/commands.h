@@ -72,6 +72,7 @@ int runBenchField(const std::vector<std::string>& args, Io io);  // "bench field
 int runExperiment(const std::vector<std::string>& args, Io io);
 int runField(const std::vector<std::string>& args, Io io);
 int runPlayback(const std::vector<std::string>& args, Io io);
+int runRoute(const std::vector<std::string>& args, Io io);
 int runMerge(const std::vector<std::string>& args, Io io);
 // `experiment --json` and `merge --json` of experiment shards: `head` plus the files written and
 // the result (the experiment's JSON file).

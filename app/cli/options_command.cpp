@@ -63,6 +63,10 @@ std::vector<Part> parts() {
                  "A synthetic world's sensors, rendering and collisions (`WorldEnvironmentOptions`, "
                  "core/playback/environment.h): `playback --world`, whose defaults these are.",
                  optionValues(worldEnvironmentOptionTable(), PlaybackRequest{}.world_options)});
+  out.push_back({"route",
+                 "Route following by perfect memory (`RouteFollowOptions`, core/playback/route_following.h): "
+                 "`route --world`; the memory compares panoramas with the ridf section's options.",
+                 optionValues(routeOptionTable(), RouteFollowOptions{})});
   for (const std::string& s : presetSections())
     out.push_back({s, "Homing: options of " + methodsOf(s) + " (`HomingOptions`, core/homing/homing_options.h).",
                    sectionValues(presetFields(), s)});
@@ -71,7 +75,7 @@ std::vector<Part> parts() {
                  "and feature options are the sections above.",
                  optionValues(fieldOptionTable(), GridFieldOptions{})});
   out.push_back({"return_ratio",
-                 "The return ratio of a field (`ReturnRatioOptions`, core/eval/field_report.h): `field` and `merge`. "
+                 "The return ratio of a field (`ReturnRatioOptions`, core/eval/catchment.h): `field` and `merge`. "
                  "An empty text leaves the value to the grid.",
                  optionValues(returnRatioOptionTable(), ReturnRatioOptions{})});
   out.push_back({"simulate",

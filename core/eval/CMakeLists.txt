@@ -17,6 +17,9 @@ hominglab_add_library(hl_eval
     playback_request.cpp
     plots.cpp
     result_json.cpp
+    route_output.cpp
+    route_world.cpp
+    route_recall.cpp
     vector_field.cpp
   DEPS hl_playback hl_pipeline hl_features hl_homing hl_dataset hl_geometry hl_jobs hl_util Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc)

@@ -113,8 +113,10 @@ std::string playbackJson(const PlaybackRun& run, const std::string& options) {
   return j.dump(2) + "\n";
 }
 
-std::string trackSvg(const std::vector<const PlaybackRun*>& runs, const Environment& env, const std::string& title) {
+std::string trackSvg(const std::vector<const PlaybackRun*>& runs, const Environment& env, const std::string& title,
+                     const std::vector<Pose>& route) {
   Eigen::AlignedBox2d box = env.extent();
+  for (const Pose& p : route) box.extend(Eigen::Vector2d(p.x, p.y));
   for (const PlaybackRun* r : runs) {
     if (!r) throw std::invalid_argument("trackSvg: null run");
     for (const Pose& p : r->path) box.extend(Eigen::Vector2d(p.x, p.y));
@@ -146,6 +148,14 @@ std::string trackSvg(const std::vector<const PlaybackRun*>& runs, const Environm
   const double by = kTop + plot_h + 18;
   svg.line(kSide, by, kSide + bar * scale, by, strokeStyle("#000000", 2));
   svg.text(kSide + bar * scale + 6, by + 4, formatShort(bar) + " m", textStyle(11));
+  if (!route.empty()) {
+    std::vector<Eigen::Vector2d> pts;
+    for (const Pose& p : route) pts.push_back(px({p.x, p.y}));
+    SvgStyle dashed = strokeStyle("#7f7f7f", 1.2);
+    dashed.dash = "5 3";
+    svg.polyline(pts, dashed);
+    for (const Eigen::Vector2d& p : pts) svg.circle(p.x(), p.y(), 1.8, fillStyle("#7f7f7f"));
+  }
 
   for (size_t k = 0; k < runs.size(); ++k) {
     const PlaybackRun& r = *runs[k];

@@ -27,8 +27,11 @@ std::string trajectoryCsv(const PlaybackRun& run);
 // std::invalid_argument.
 std::string playbackJson(const PlaybackRun& run, const std::string& options);
 // The map (grey), the track (one polyline through `path`, steps as dots, collisions as red
-// crosses), home (circle) and start (square). Several runs may share one plot.
-std::string trackSvg(const std::vector<const PlaybackRun*>& runs, const Environment& env, const std::string& title);
+// crosses), home (circle) and start (square). Several runs may share one plot. `route`, when
+// not empty, is drawn under the runs: a dashed line through its poses, a dot at each
+// (route following, eval/route_output.h).
+std::string trackSvg(const std::vector<const PlaybackRun*>& runs, const Environment& env, const std::string& title,
+                     const std::vector<Pose>& route = {});
 
 // trajectory.csv, run.json and track.svg in `dir`, each written atomically.
 void writePlaybackRun(const std::filesystem::path& dir, const PlaybackRun& run, const Environment& env,

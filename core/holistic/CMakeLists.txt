@@ -6,6 +6,7 @@ hominglab_add_library(hl_holistic
   SOURCES
     image_difference.cpp
     mfdid.cpp
+    perfect_memory.cpp
     min_warping.cpp
     panorama.cpp
     warping.cpp

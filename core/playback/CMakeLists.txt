@@ -11,5 +11,6 @@ hominglab_add_library(hl_playback
     playback.cpp
     playback_option_table.cpp
     robot.cpp
+    route_following.cpp
     run_summary.cpp
   DEPS hl_pipeline hl_features hl_homing hl_sim hl_dataset hl_geometry hl_jobs hl_nav)

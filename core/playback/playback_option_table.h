@@ -6,6 +6,7 @@
 
 #include "playback/environment.h"
 #include "playback/playback.h"
+#include "playback/route_following.h"
 #include "util/option_table.h"
 
 namespace hl {
@@ -15,5 +16,8 @@ const OptionTable<PlaybackOptions>& playbackOptionTable();
 // A synthetic world's sensors, rendering and collisions (WorldEnvironmentOptions, section
 // "world"): `playback --world`'s flags.
 const OptionTable<WorldEnvironmentOptions>& worldEnvironmentOptionTable();
+
+// Route following by perfect memory (RouteFollowOptions, section "route"): `route --world`'s flags.
+const OptionTable<RouteFollowOptions>& routeOptionTable();
 
 }  // namespace hl

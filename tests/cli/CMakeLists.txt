@@ -30,6 +30,7 @@ hominglab_add_test(cli_homing_test SOURCES homing_commands_test.cpp DEPS hl_test
 # field, playback and merge on the bundled samples and small synthetic worlds.
 hominglab_add_test(cli_field_test SOURCES field_command_test.cpp DEPS hl_testing_cli nlohmann_json::nlohmann_json)
 hominglab_add_test(cli_playback_test SOURCES playback_command_test.cpp DEPS hl_testing_cli nlohmann_json::nlohmann_json)
+hominglab_add_test(cli_route_test SOURCES route_command_test.cpp DEPS hl_testing_cli nlohmann_json::nlohmann_json)
 hominglab_add_test(cli_merge_test SOURCES merge_command_test.cpp DEPS hl_testing_cli nlohmann_json::nlohmann_json)
 
 # kill -9 during an experiment: the rerun resumes from the journal and gives the same table.

@@ -265,6 +265,13 @@ TEST(OptionTables, WorldEnvironmentOptionsRoundTrip) {
   expectRoundTrips(worldEnvironmentOptionTable());
 }
 
+TEST(OptionTables, RouteFollowOptionsRoundTrip) {
+  // One row per member: a new member fails here until it has its row.
+  EXPECT_EQ(memberCount<RouteFollowOptions>(), 5);
+  EXPECT_EQ(routeOptionTable().size(), 5u);
+  expectRoundTrips(routeOptionTable());
+}
+
 TEST(OptionTables, LoadTextFieldsRejectBadTextAndEmptyUnsets) {
   const auto& t = loadOptionTable();
   LoadOptions o;

@@ -1,6 +1,6 @@
 # Environments (rendering, sensors, collisions, nearest grid image) and the playback runner.
 hominglab_add_test(playback_test
-  SOURCES environment_test.cpp match_tracker_test.cpp playback_test.cpp run_summary_test.cpp
+  SOURCES environment_test.cpp match_tracker_test.cpp playback_test.cpp route_following_test.cpp run_summary_test.cpp
   DEPS hl_playback hl_eval hl_sim hl_dataset
   LABELS playback
   TIMEOUT 900)
