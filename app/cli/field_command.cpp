@@ -52,7 +52,7 @@ int runField(const std::vector<std::string>& args, Io io) {
       "rerun with the same arguments resumes there; the journal is removed once the outputs are written."};
   app.name(args.empty() ? "field" : args[0]);
   std::string dataset, home_text, preset, out, plot;
-  bool json = false, quiet = false, restart = false, catchment = false;
+  bool json = false, quiet = false, restart = false, catchment = false, compass = false;
   LoadFlags load;
   FeatureFlags features;
   app.add_option("DATASET", dataset, "grid dataset folder")->required();
@@ -71,6 +71,9 @@ int runField(const std::vector<std::string>& args, Io io) {
   app.add_flag("--catchment", catchment,
                "also print each home's catchment area: the cells whose walk returns and their area (always in the "
                "JSON, and shaded in the plots)");
+  app.add_flag("--compass-error", compass,
+               "also print the compass error (psi, |estimated - true heading change|) of the methods that estimate "
+               "one; the angular error columns are the home-direction error (beta). Always in the CSV and JSON");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   addLoadOptions(app, load);
   GridFieldOptions o;
@@ -116,7 +119,7 @@ int runField(const std::vector<std::string>& args, Io io) {
              << "); summaries need all rows: join the shards with\n"
              << "  hominglab-cli merge --dataset " << dataset << " --out DIR SHARD_CSVS...\n";
     } else {
-      io.out << fieldTable(res.summaries, catchment) << "wrote " << out << ", " << res.json_path.string();
+      io.out << fieldTable(res.summaries, catchment, compass) << "wrote " << out << ", " << res.json_path.string();
       if (res.plots > 0) io.out << " and " << res.plots << " plot files";
       io.out << "\n";
     }

@@ -30,6 +30,12 @@ struct LoadOptions {
   // pitch as IMU, or its true heading as compass.
   bool imu_from_truth = false;
   bool compass_from_truth = false;
+  // Every snapshot's panoramas turned by a random whole number of columns at load, its true
+  // heading and compass turned with them (the IMU is kept: a turn about the vertical on level
+  // ground), so that a database's shared heading helps no method (docs/evaluation.md).
+  bool rotate_views = false;
+  unsigned long long rotate_seed = 1;  // of those turns: snapshot k draws from hashCombine(seed, k)
+  bool ignore_compass = false;  // drop every compass reading (a compass method then has none)
 
   // Empty if consistent, otherwise what is wrong (naming the option).
   std::string check() const;

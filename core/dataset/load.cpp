@@ -8,7 +8,9 @@
 #include "dataset/image_io.h"
 #include "dataset/import_registry.h"
 #include "dataset/safe_path.h"
+#include "geometry/angles.h"
 #include "util/errors.h"
+#include "util/random.h"
 
 namespace hl {
 
@@ -93,6 +95,49 @@ std::string detectFormat(const fs::path& path) {
   return "";
 }
 
+namespace {
+
+// Columns rolled so that column u of the result is column u - k of `m` (k taken modulo the width).
+cv::Mat rollColumns(const cv::Mat& m, int k) {
+  const int w = m.cols;
+  k = ((k % w) + w) % w;
+  if (m.empty() || k == 0) return m;
+  cv::Mat out(m.size(), m.type());
+  m.colRange(w - k, w).copyTo(out.colRange(0, k));
+  m.colRange(0, w - k).copyTo(out.colRange(k, w));
+  return out;
+}
+
+// The view after the robot turned by `turn` (rad, CCW): a world bearing seen at b is then seen at
+// b - turn, so a clockwise panorama's columns move right by turn / step, a counter-clockwise one's left.
+void turnPanorama(View& v, double turn) {
+  if (v.spec.kind != ViewKind::Panorama || v.image.empty()) return;
+  const int w = v.image.cols;
+  const int k = static_cast<int>(std::lround(turn * w / kTwoPi));
+  const int shift = v.spec.panorama.clockwise ? k : -k;
+  v.image = rollColumns(v.image, shift);
+  if (!v.depth.empty()) v.depth = rollColumns(v.depth, shift);
+}
+
+// --rotate-views: a whole number of columns of the first view, drawn per snapshot.
+void turnViews(Dataset& ds, unsigned long long seed) {
+  for (const ViewSpec& v : ds.views)
+    if (v.kind != ViewKind::Panorama)
+      throw DatasetError(ds.table, 0, "--rotate-views",
+                         "view '" + v.name + "' is a " + toString(v.kind) + "; only panoramas can be turned");
+  const int columns = ds.views.empty() ? 0 : ds.views.front().panorama.width;
+  if (columns <= 0) return;
+  for (size_t k = 0; k < ds.snapshots.size(); ++k) {
+    Snapshot& s = ds.snapshots[k];
+    Rng rng(hashCombine(seed, k));
+    s.view_turn = rng.below(columns) * kTwoPi / columns;
+    if (s.ground_truth) s.ground_truth->heading = wrap(s.ground_truth->heading + s.view_turn);
+    if (s.compass) s.compass = wrap(*s.compass + s.view_turn);
+  }
+}
+
+}  // namespace
+
 Dataset loadDataset(const fs::path& path, const std::string& format) {
   LoadOptions o;
   o.format = format;
@@ -155,6 +200,9 @@ Dataset loadDataset(const fs::path& path, const LoadOptions& opt, const JobConte
     }
   }
   checkConsistency(ds);
+  if (opt.ignore_compass)
+    for (Snapshot& s : ds.snapshots) s.compass.reset();
+  if (opt.rotate_views) turnViews(ds, opt.rotate_seed);
   if (opt.imu_from_truth || opt.compass_from_truth) {
     bool any = false;
     for (Snapshot& s : ds.snapshots) {
@@ -172,9 +220,13 @@ Dataset loadDataset(const fs::path& path, const LoadOptions& opt, const JobConte
 }
 
 std::vector<View> loadViews(const Dataset& ds, const Snapshot& s) {
-  if (const Importer* imp = findImporter(ds.format); imp && imp->decode) return imp->decode(ds, s);
   std::vector<View> out;
-  for (size_t i = 0; i < ds.views.size() && i < s.views.size(); ++i) out.push_back(loadPlainView(ds, s, i));
+  if (const Importer* imp = findImporter(ds.format); imp && imp->decode)
+    out = imp->decode(ds, s);
+  else
+    for (size_t i = 0; i < ds.views.size() && i < s.views.size(); ++i) out.push_back(loadPlainView(ds, s, i));
+  if (s.view_turn != 0.0)
+    for (View& v : out) turnPanorama(v, s.view_turn);
   return out;
 }
 
@@ -204,6 +256,7 @@ ValidationReport validateDataset(const Dataset& ds, const JobContext& ctx) {
 }
 
 std::string LoadOptions::check() const {
+  if (ignore_compass && compass_from_truth) return "--ignore-compass and --compass-from-truth exclude each other";
   if (spacing_m && !(*spacing_m > 0 && std::isfinite(*spacing_m)))
     return "--spacing must be a positive number of metres";
   if (intrinsics) {

@@ -62,6 +62,14 @@ const OptionTable<LoadOptions>& loadOptionTable() {
            {.help = "use the ground-truth heading as the compass (grid and route databases, whose views share a "
                     "known heading)",
             .flag = "--compass-from-truth,!--no-compass-from-truth"});
+    b.flag("rotate_views", HL_OPTION(o.rotate_views),
+           {.help = "turn every panorama by a random whole number of columns, its true heading and compass with it",
+            .flag = "--rotate-views,!--no-rotate-views"});
+    b.integer("rotate_seed", HL_OPTION(o.rotate_seed), {.help = "seed of --rotate-views", .flag = "--rotate-seed"}, 0,
+              std::numeric_limits<int>::max());
+    b.flag("ignore_compass", HL_OPTION(o.ignore_compass),
+           {.help = "drop the dataset's compass readings, so that no method has a compass",
+            .flag = "--ignore-compass,!--no-ignore-compass"});
     return t;
   }();
   return table;

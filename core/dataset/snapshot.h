@@ -42,6 +42,7 @@ struct Snapshot {
   std::optional<double> timestamp;   // s
   std::optional<GridCell> cell;      // grid databases
   int line = 0;                      // row in the dataset's snapshot table, for error messages
+  double view_turn = 0.0;            // rad, CCW: --rotate-views turns the panoramas by this at load
 };
 
 }  // namespace hl

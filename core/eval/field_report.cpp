@@ -24,9 +24,24 @@ namespace hl {
 
 namespace {
 
-const char* const kColumns[] = {"pair",      "home",      "current",   "i",       "j",    "x_m",
-                                "y_m",       "method",    "status",    "kept",    "used", "direction_deg",
-                                "truth_deg", "error_deg", "method_ms", "match_ms"};
+const char* const kColumns[] = {"pair",
+                                "home",
+                                "current",
+                                "i",
+                                "j",
+                                "x_m",
+                                "y_m",
+                                "method",
+                                "status",
+                                "kept",
+                                "used",
+                                "direction_deg",
+                                "truth_deg",
+                                "error_deg",
+                                "heading_change_deg",
+                                "compass_error_deg",
+                                "method_ms",
+                                "match_ms"};
 
 std::optional<HomingStatus> statusFromString(const std::string& s) {
   for (HomingStatus st : {HomingStatus::Ok, HomingStatus::TooFewMatches, HomingStatus::Degenerate})
@@ -105,10 +120,11 @@ std::vector<FieldSummary> summarizeField(const std::vector<FieldRow>& rows, cons
     s.home = key.first;
     s.method = key.second;
     s.cells = static_cast<int>(mine.size());
-    std::vector<double> errors;
+    std::vector<double> errors, compass;
     double seconds = 0;
     for (const FieldRow* r : mine) {
       if (r->error) errors.push_back(*r->error);
+      if (r->compass_error) compass.push_back(*r->compass_error);
       if (!r->direction) ++s.failed;
       seconds += r->method_seconds;
     }
@@ -117,6 +133,10 @@ std::vector<FieldSummary> summarizeField(const std::vector<FieldRow>& rows, cons
       s.aae_mean = sum->mean;
       s.aae_median = sum->median;
       s.aae_p90 = sum->p90;
+    }
+    if (const auto sum = summarize(compass)) {
+      s.compass_mean = sum->mean;
+      s.compass_median = sum->median;
     }
     const Catchment c = catchmentOf(grid, mine, homePosition(ds, s.home), rr, ds);
     s.return_ratio = c.ratio();
@@ -149,6 +169,7 @@ std::string fieldRowsCsv(const std::vector<FieldRow>& rows) {
          formatFixed(r.position.y(), 6) + "," + csvEscape(r.method) + "," + toString(r.status) + "," +
          std::to_string(r.kept) + "," + std::to_string(r.used) + "," + optionalFixed(r.direction, 6, deg) + "," +
          formatFixed(r.truth * deg, 6) + "," + optionalFixed(r.error, 6, deg) + "," +
+         optionalFixed(r.heading_change, 6, deg) + "," + optionalFixed(r.compass_error, 6, deg) + "," +
          formatFixed(r.method_seconds * 1000.0, 3) + "," + formatFixed(r.match_seconds * 1000.0, 3) + "\n";
   }
   return s;
@@ -203,6 +224,14 @@ std::vector<FieldRow> parseFieldRowsCsv(const std::string& text, const std::stri
                          "must be given exactly when the status is ok (and the method gives directions)");
     if (r.error.has_value() != r.direction.has_value())
       throw DatasetError(file, row.line, "error_deg", "must be given exactly when direction_deg is");
+    if (const auto h = csvOptionalNumber(t, row, col["heading_change_deg"], "heading_change_deg"))
+      r.heading_change = *h * rad;
+    if (const auto e = csvOptionalNumber(t, row, col["compass_error_deg"], "compass_error_deg"))
+      r.compass_error = *e * rad;
+    if (r.compass_error.has_value() != r.heading_change.has_value())
+      throw DatasetError(file, row.line, "compass_error_deg", "must be given exactly when heading_change_deg is");
+    if (r.heading_change && r.status != HomingStatus::Ok)
+      throw DatasetError(file, row.line, "heading_change_deg", "must be empty when the status is not ok");
     r.method_seconds = csvNumber(t, row, col["method_ms"], "method_ms") / 1000.0;
     r.match_seconds = csvNumber(t, row, col["match_ms"], "match_ms") / 1000.0;
     rows.push_back(std::move(r));
@@ -227,6 +256,8 @@ std::string fieldJson(const std::vector<FieldSummary>& sums, const Dataset& ds, 
                     {"aae_mean_deg", scaledOrNull(s.aae_mean, deg)},
                     {"aae_median_deg", scaledOrNull(s.aae_median, deg)},
                     {"aae_p90_deg", scaledOrNull(s.aae_p90, deg)},
+                    {"compass_error_mean_deg", scaledOrNull(s.compass_mean, deg)},
+                    {"compass_error_median_deg", scaledOrNull(s.compass_median, deg)},
                     {"return_ratio", scaledOrNull(s.return_ratio)},
                     {"catchment_cells", s.catchment_cells},
                     {"catchment_m2", s.catchment_m2},
@@ -238,7 +269,7 @@ std::string fieldJson(const std::vector<FieldSummary>& sums, const Dataset& ds, 
   return j.dump(2) + "\n";
 }
 
-std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment) {
+std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment, bool compass) {
   size_t home_w = 6, method_w = 8;
   for (const auto& s : sums) {
     home_w = std::max(home_w, s.home.size() + 2);
@@ -249,6 +280,7 @@ std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment) {
     << std::right << std::setw(7) << "cells" << std::setw(8) << "failed" << std::setw(10) << "aae_deg" << std::setw(12)
     << "median_deg" << std::setw(9) << "p90_deg" << std::setw(14) << "return_ratio" << std::setw(11) << "method_ms";
   if (catchment) o << std::setw(17) << "catchment_cells" << std::setw(14) << "catchment_m2";
+  if (compass) o << std::setw(13) << "compass_deg" << std::setw(20) << "compass_median_deg";
   o << "\n";
   const double deg = rad2deg(1.0);
   for (const auto& s : sums) {
@@ -258,6 +290,8 @@ std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment) {
       << cellText(s.aae_p90, 1, deg) << std::setw(14) << cellText(s.return_ratio, 3, 1.0) << std::setw(11)
       << formatFixed(s.mean_method_seconds * 1000.0, 2);
     if (catchment) o << std::setw(17) << s.catchment_cells << std::setw(14) << formatFixed(s.catchment_m2, 2);
+    if (compass)
+      o << std::setw(13) << cellText(s.compass_mean, 1, deg) << std::setw(20) << cellText(s.compass_median, 1, deg);
     o << "\n";
   }
   return o.str();

@@ -37,7 +37,8 @@ struct FieldSummary {
   std::string home, method;
   int cells = 0;                                        // rows (current cells) for this home and method
   int failed = 0;                                       // rows without a direction
-  std::optional<double> aae_mean, aae_median, aae_p90;  // rad, over cells with a direction
+  std::optional<double> aae_mean, aae_median, aae_p90;  // rad, over cells with a direction (beta)
+  std::optional<double> compass_mean, compass_median;   // rad, compass error (psi), over cells with one
   std::optional<double> return_ratio;                   // share of start cells that returned
   int catchment_cells = 0;                              // start cells that returned (eval/catchment.h)
   double catchment_m2 = 0.0;                            // their area: cells x spacing x spacing
@@ -57,8 +58,10 @@ VectorField fieldOf(const std::vector<FieldRow>& rows, const Dataset& ds, const 
                     const std::string& method);
 
 // CSV with a header: pair, home, current, i, j, x_m, y_m, method, status, kept, used,
-// direction_deg, truth_deg, error_deg, method_ms, match_ms. Angles in degrees, angles and
-// positions with 6 decimals, times with 3; direction and error empty when the method failed.
+// direction_deg, truth_deg, error_deg, heading_change_deg, compass_error_deg, method_ms,
+// match_ms. Angles in degrees, angles and positions with 6 decimals, times with 3; direction
+// and error empty when the method failed, heading change and compass error empty when the
+// method estimates no heading change (or failed).
 // fieldRowsCsv(parseFieldRowsCsv(t)) == t for any t this wrote; computeGridField's rows have
 // been through this text already, so parsing its CSV gives them back exactly.
 std::string fieldRowsCsv(const std::vector<FieldRow>& rows);
@@ -69,8 +72,9 @@ std::vector<FieldRow> parseFieldRowsCsv(const std::string& text, const std::stri
 std::string fieldJson(const std::vector<FieldSummary>& sums, const Dataset& ds, const std::string& options_json);
 
 // Terminal table: home, method, cells, failed, AAE mean/median/p90 (deg), return ratio.
-// With `catchment`, two more columns: the cells that return and their area (eval/catchment.h).
-std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment = false);
+// With `catchment`, two more columns: the cells that return and their area (eval/catchment.h);
+// with `compass`, the compass error's mean and median ("-" for methods without a compass estimate).
+std::string fieldTable(const std::vector<FieldSummary>& sums, bool catchment = false, bool compass = false);
 
 // Colour of an angular error (rad, clamped to [0, pi]): green (0) through yellow (90 deg) to
 // red (180 deg), as 8-bit RGB and as "#rrggbb".

@@ -144,6 +144,10 @@ std::vector<FieldRow> computePair(const Dataset& ds, const Pair& p, long long in
       row.direction = wrap(r.vector.direction + cur.heading);
       row.error = angularError(*row.direction, row.truth);
     }
+    if (r.vector.ok() && r.vector.heading_change && r.errors && r.errors->heading_change) {
+      row.heading_change = wrap(*r.vector.heading_change);
+      row.compass_error = *r.errors->heading_change;
+    }
     row.method_seconds = r.vector.seconds;
     row.match_seconds = m.extract_seconds + m.match_seconds;
     rows.push_back(std::move(row));
@@ -218,7 +222,7 @@ std::vector<std::string> gridFieldCurrents(const Dataset& ds, const std::string&
 std::string gridFieldFingerprint(const Dataset& ds, const std::vector<std::string>& homes, const GridFieldOptions& o) {
   // What identifies the dataset without its location: a copy elsewhere resumes and merges.
   std::ostringstream f;
-  f << "grid-field 1\ndataset " << ds.name << '\n' << ds.description << '\n' << ds.format << ' ' << ds.format_version;
+  f << "grid-field 2\ndataset " << ds.name << '\n' << ds.description << '\n' << ds.format << ' ' << ds.format_version;
   f << "\nviews";
   for (const ViewSpec& v : ds.views) f << ' ' << v.name;
   if (ds.grid)
@@ -233,6 +237,7 @@ std::string gridFieldFingerprint(const Dataset& ds, const std::vector<std::strin
     // The sensors the methods read, which load options can replace (--compass-from-truth).
     if (s.compass) f << " compass " << exact(*s.compass);
     if (s.imu) f << " imu " << exact(s.imu->roll) << ',' << exact(s.imu->pitch);
+    if (s.view_turn != 0.0) f << " turn " << exact(s.view_turn);  // --rotate-views
     for (const ViewFiles& v : s.views) f << ' ' << v.image << ' ' << v.depth;
     f << '\n';
   }

@@ -212,8 +212,8 @@ TEST(OptionTables, EveryFieldSurvivesYamlJsonAndCommandLine) {
   expectRoundTrips(matchOptionTable());
   expectRoundTrips(playbackOptionTable());
   expectRoundTrips(presetFields());
-  EXPECT_EQ(memberCount<LoadOptions>(), 9);
-  EXPECT_EQ(loadOptionTable().size(), 9u);
+  EXPECT_EQ(memberCount<LoadOptions>(), 12);
+  EXPECT_EQ(loadOptionTable().size(), 12u);
   expectRoundTrips(loadOptionTable(), {{"load.spacing_m", "0.3"},
                                        {"load.intrinsics", "500,501,320.5,240"},
                                        {"load.depth_scale_m", "0.001"},

@@ -1,6 +1,6 @@
 // Field reports (eval/field_report.h) on hand-made fields over small synthetic grids, where
 // the AAE and the return ratio can be worked out by hand: CSV round trip, summaries, shard
-// order, JSON, table, quiver SVG and PNG.
+// order, JSON and table (the plots: field_plot_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/field_report.h"
+#include "field_rows.h"
 #include "geometry/angles.h"
 #include "util/errors.h"
 #include "util/statistics.h"
@@ -18,64 +19,7 @@
 namespace hl {
 namespace {
 
-// An nx x ny grid at 1 m from (0, 0) with a snapshot "g_i_j" per cell (ground truth, heading 0).
-Dataset gridDataset(int nx, int ny) {
-  Dataset ds;
-  ds.root = "synthetic";
-  ds.table = "synthetic/snapshots.csv";
-  ds.grid = GridLayout{{0, 0}, {1, 1}, nx, ny};
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      Snapshot s;
-      s.id = "g_" + std::to_string(i) + "_" + std::to_string(j);
-      s.ground_truth = Pose{.x = static_cast<double>(i), .y = static_cast<double>(j)};
-      s.cell = GridCell{i, j};
-      ds.snapshots.push_back(s);
-    }
-  return ds;
-}
-
-// Rows of `home` for `method`: direction = true direction + offset(cell), or failed where
-// offset returns nullopt. Pair k is the k-th cell in table order after home's.
-std::vector<FieldRow> makeRows(const Dataset& ds, const std::string& home, const std::string& method,
-                               const std::function<std::optional<double>(GridCell)>& offset, long long first_pair = 0,
-                               long long pair_stride = 1) {
-  const Pose h = *ds.find(home)->ground_truth;
-  std::vector<FieldRow> rows;
-  long long k = 0;
-  for (const Snapshot& s : ds.snapshots) {
-    if (s.id == home) continue;
-    FieldRow r;
-    r.pair = first_pair + pair_stride * k++;
-    r.home = home;
-    r.current = s.id;
-    r.cell = *s.cell;
-    r.position = {s.ground_truth->x, s.ground_truth->y};
-    r.method = method;
-    r.kept = 40;
-    r.truth = std::atan2(h.y - r.position.y(), h.x - r.position.x());
-    if (const auto o = offset(r.cell)) {
-      r.used = 30;
-      r.direction = wrap(r.truth + *o);
-      r.error = angularError(*r.direction, r.truth);
-    } else {
-      r.status = HomingStatus::TooFewMatches;
-    }
-    r.method_seconds = 0.002;
-    r.match_seconds = 0.01;
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-std::optional<double> none(GridCell) { return 0.0; }
-
-bool sameRow(const FieldRow& a, const FieldRow& b) {
-  return a.pair == b.pair && a.home == b.home && a.current == b.current && a.cell == b.cell &&
-         a.position == b.position && a.method == b.method && a.status == b.status && a.kept == b.kept &&
-         a.used == b.used && a.direction == b.direction && a.truth == b.truth && a.error == b.error &&
-         a.method_seconds == b.method_seconds && a.match_seconds == b.match_seconds;
-}
+using namespace test;  // gridDataset, makeRows, none, sameRow (field_rows.h)
 
 TEST(FieldCsv, RoundTripIsExact) {
   const Dataset ds = gridDataset(4, 3);
@@ -85,10 +29,12 @@ TEST(FieldCsv, RoundTripIsExact) {
   });
   rows[2].home = "odd, \"quoted\" id";
   rows[3].method_seconds = 1.0 / 3.0;
+  rows[1].heading_change = -0.3;  // a compass estimate and its error (psi)
+  rows[1].compass_error = 0.25;
   const std::string csv = fieldRowsCsv(rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "pair,home,current,i,j,x_m,y_m,method,status,kept,used,direction_deg,truth_deg,error_deg,method_ms,"
-            "match_ms");
+            "pair,home,current,i,j,x_m,y_m,method,status,kept,used,direction_deg,truth_deg,error_deg,"
+            "heading_change_deg,compass_error_deg,method_ms,match_ms");
   const auto back = parseFieldRowsCsv(csv, "f.csv");
   ASSERT_EQ(back.size(), rows.size());
   for (size_t k = 0; k < rows.size(); ++k) {
@@ -100,7 +46,10 @@ TEST(FieldCsv, RoundTripIsExact) {
       EXPECT_NEAR(*back[k].direction, *rows[k].direction, deg2rad(1e-6));
     }
     EXPECT_NEAR(back[k].method_seconds, rows[k].method_seconds, 1e-6);
+    EXPECT_EQ(back[k].compass_error.has_value(), k == 1);
   }
+  EXPECT_NEAR(*back[1].heading_change, -0.3, 1e-8);
+  EXPECT_NEAR(*back[1].compass_error, 0.25, 1e-8);
   EXPECT_EQ(back[3].status, HomingStatus::TooFewMatches);  // cell (3, 0)
   EXPECT_FALSE(back[3].direction.has_value());
   // Text that this wrote reads back to itself, bit for bit.
@@ -131,6 +80,17 @@ TEST(FieldCsv, ErrorsNameFileLineAndColumn) {
   bad.replace(bad.rfind(",40,"), 4, ",x,");
   EXPECT_NE(error(bad).find("shard.csv:3: kept"), std::string::npos) << error(bad);
   EXPECT_EQ(parseFieldRowsCsv(csv, "ok.csv").size(), 2u);
+  // A compass error without its estimate, and an estimate on a failed row.
+  auto rows = makeRows(ds, "g_0_0", "alv", none);
+  rows[0].heading_change = 0.1;
+  bad = fieldRowsCsv(rows);
+  EXPECT_NE(error(bad).find("shard.csv:2: compass_error_deg"), std::string::npos) << error(bad);
+  rows[0].compass_error = 0.1;
+  rows[0].status = HomingStatus::Degenerate;
+  rows[0].direction.reset();
+  rows[0].error.reset();
+  bad = fieldRowsCsv(rows);
+  EXPECT_NE(error(bad).find("shard.csv:2: heading_change_deg"), std::string::npos) << error(bad);
 }
 
 TEST(FieldSummary, IdealFieldHasNoErrorAndAlwaysReturns) {
@@ -177,6 +137,19 @@ TEST(FieldSummary, KnownErrors) {
   EXPECT_NEAR(rad2deg(*s.aae_median), 11.5, 1e-9);  // between 11 and 12
   EXPECT_NEAR(rad2deg(*s.aae_p90), 20.7, 1e-9);     // 0.9 * 23 (linear interpolation)
   EXPECT_DOUBLE_EQ(*s.return_ratio, 1.0);           // errors up to 23 degrees: every walk gets home
+  EXPECT_FALSE(s.compass_mean);                     // no row estimates a heading change
+  // psi over the rows that have one: 2, 4 and 9 degrees.
+  for (size_t r = 0; r < 3; ++r) {
+    rows[r].heading_change = 0.0;
+    rows[r].compass_error = deg2rad(r == 2 ? 9.0 : 2.0 * static_cast<double>(r + 1));
+  }
+  const auto c = summarizeField(rows, ds, {})[0];
+  EXPECT_NEAR(rad2deg(*c.compass_mean), 5.0, 1e-9);
+  EXPECT_NEAR(rad2deg(*c.compass_median), 4.0, 1e-9);
+  EXPECT_NE(fieldTable({c}, false, true).find("compass_deg"), std::string::npos);
+  EXPECT_NE(fieldTable({c}, false, true).find("5.0"), std::string::npos);
+  const auto j = nlohmann::json::parse(fieldJson({c}, ds, "{}"));
+  EXPECT_NEAR(j["summaries"][0]["compass_error_mean_deg"].get<double>(), 5.0, 1e-9);
 }
 
 // A 7 x 1 corridor with home in the middle: walks are easy to follow by hand.
@@ -327,106 +300,6 @@ TEST(FieldTable, OneLinePerSummary) {
   EXPECT_NE(c.find("catchment_cells  catchment_m2"), std::string::npos);
   EXPECT_NE(c.find("   8          8.00"), std::string::npos) << c;  // alv: every cell returns
   EXPECT_NE(c.find("   0          0.00"), std::string::npos) << c;  // rigid: none
-}
-
-TEST(ErrorColour, GreenToYellowToRed) {
-  const auto g = errorColour(0), y = errorColour(kPi / 2), r = errorColour(kPi);
-  EXPECT_GT(g[1], g[0]);  // green
-  EXPECT_GT(y[0], 150);   // yellow: red and green high, blue low
-  EXPECT_GT(y[1], 150);
-  EXPECT_LT(y[2], 50);
-  EXPECT_GT(r[0], 2 * r[1]);        // red
-  EXPECT_EQ(errorColour(10.0), r);  // clamped
-  EXPECT_EQ(errorColourHex(0).size(), 7u);
-  EXPECT_EQ(errorColourHex(0)[0], '#');
-  // Red rises towards 90 degrees, green falls beyond it.
-  for (double e = 0.1; e <= kPi / 2; e += 0.1) EXPECT_GE(errorColour(e)[0], errorColour(e - 0.1)[0]) << e;
-  for (double e = kPi / 2 + 0.1; e <= kPi; e += 0.1) EXPECT_LE(errorColour(e)[1], errorColour(e - 0.1)[1]) << e;
-}
-
-struct SvgArrow {
-  Eigen::Vector2d tip, base;
-  std::string fill;
-};
-
-std::vector<SvgArrow> arrowsOf(const std::string& svg) {
-  std::vector<SvgArrow> out;
-  const std::regex poly(
-      R"re(<polygon points="([-\d.]+),([-\d.]+) ([-\d.]+),([-\d.]+) ([-\d.]+),([-\d.]+)" fill="(#[0-9a-f]{6})")re");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), poly); it != std::sregex_iterator(); ++it) {
-    const auto& m = *it;
-    auto v = [&](int k) { return std::stod(m[k].str()); };
-    out.push_back({{v(1), v(2)}, {0.5 * (v(3) + v(5)), 0.5 * (v(4) + v(6))}, m[7].str()});
-  }
-  return out;
-}
-
-TEST(FieldQuiver, SvgHasOneArrowPerDirectionPointingHome) {
-  const Dataset ds = gridDataset(5, 4);
-  auto rows = makeRows(ds, "g_1_2", "alv", [](GridCell c) -> std::optional<double> {
-    if (c.i == 4 && c.j == 0) return std::nullopt;
-    if (c.i == 4 && c.j == 3) return kPi;  // one arrow pointing away
-    return 0.0;
-  });
-  const std::string svg = fieldQuiverSvg(rows, ds, "g_1_2", "alv");
-  EXPECT_NE(svg.find("<svg"), std::string::npos);
-  const auto arrows = arrowsOf(svg);
-  ASSERT_EQ(arrows.size(), 18u);  // 20 cells - home - the failed one
-  // Home: the ring (r = 7, no fill).
-  std::smatch m;
-  const std::regex ring(R"re(<circle cx="([-\d.]+)" cy="([-\d.]+)" r="7" fill="none" stroke="#000000")re");
-  ASSERT_TRUE(std::regex_search(svg, m, ring));
-  const Eigen::Vector2d home(std::stod(m[1].str()), std::stod(m[2].str()));
-  int towards = 0, away = 0;
-  for (const auto& a : arrows) {
-    const Eigen::Vector2d dir = (a.tip - a.base).normalized(), to_home = (home - a.tip).normalized();
-    if (dir.dot(to_home) > std::cos(deg2rad(3.0))) {
-      ++towards;
-      EXPECT_EQ(a.fill, errorColourHex(0));
-    } else if (dir.dot(to_home) < -std::cos(deg2rad(3.0))) {
-      ++away;
-      EXPECT_EQ(a.fill, errorColourHex(kPi));
-    }
-  }
-  EXPECT_EQ(towards, 17);
-  EXPECT_EQ(away, 1);
-  // The failed cell is a grey dot; the title carries the AAE.
-  EXPECT_NE(svg.find(R"(r="2" fill="#999999")"), std::string::npos);
-  EXPECT_NE(svg.find("alv, home g_1_2: AAE 10.0 deg"), std::string::npos);  // 180 / 18
-  // The catchment area: one shaded cell per start that returns, and its area in the title.
-  const auto s = summarizeField(rows, ds, {}).front();
-  size_t shaded = 0;
-  for (size_t at = svg.find("#e3f4dc"); at != std::string::npos; at = svg.find("#e3f4dc", at + 1)) ++shaded;
-  EXPECT_EQ(shaded, static_cast<size_t>(s.catchment_cells));
-  EXPECT_GT(s.catchment_cells, 0);
-  EXPECT_LT(s.catchment_cells, 19);  // the failed cell and the one pointing away do not return
-  EXPECT_NE(svg.find("catchment " + std::to_string(s.catchment_cells) + " m2"), std::string::npos);
-  EXPECT_THROW(fieldQuiverSvg(rows, ds, "g_1_2", "rigid"), std::invalid_argument);
-}
-
-TEST(FieldQuiver, PngShowsColouredArrowsAndHome) {
-  const Dataset ds = gridDataset(4, 3);
-  auto rows = makeRows(ds, "g_0_0", "alv", [](GridCell c) -> std::optional<double> {
-    return c.j == 2 ? kPi : 0.0;  // the top row points away: red
-  });
-  const cv::Mat img = fieldQuiverImage(rows, ds, "g_0_0", "alv", 40);
-  ASSERT_FALSE(img.empty());
-  EXPECT_EQ(img.type(), CV_8UC3);
-  const FieldPlotLayout L = fieldPlotLayout(rows, ds, "g_0_0", "alv", 40);
-  EXPECT_EQ(img.cols, static_cast<int>(std::ceil(L.width)));
-  EXPECT_EQ(img.rows, static_cast<int>(std::ceil(L.height)));
-  int green = 0, red = 0;
-  for (const FieldArrow& a : L.arrows) {
-    const cv::Vec3b p = img.at<cv::Vec3b>(static_cast<int>(std::lround(a.centre.y())),
-                                          static_cast<int>(std::lround(a.centre.x())));  // BGR
-    if (p[1] > p[2] + 40 && p[1] > p[0] + 40) ++green;
-    if (p[2] > p[1] + 80 && p[2] > p[0] + 80) ++red;
-  }
-  EXPECT_EQ(green, 7);  // rows j = 0, 1 but home
-  EXPECT_EQ(red, 4);    // row j = 2
-  const Eigen::Vector2d h = L.px(L.home);
-  const cv::Vec3b dot = img.at<cv::Vec3b>(static_cast<int>(std::lround(h.y())), static_cast<int>(std::lround(h.x())));
-  EXPECT_LT(dot[0] + dot[1] + dot[2], 200);  // the home's black dot
 }
 
 }  // namespace

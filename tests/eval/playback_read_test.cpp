@@ -5,7 +5,6 @@
 
 #include <filesystem>
 
-#include "util/errors.h"
 #include "dataset/load.h"
 #include "eval/playback_output.h"
 #include "eval/playback_read.h"
@@ -13,6 +12,7 @@
 #include "playback/environment.h"
 #include "playback/playback.h"
 #include "testing.h"
+#include "util/errors.h"
 
 namespace hl {
 namespace {

@@ -542,6 +542,72 @@ fig("eval.playback.reverses", "`drive_m` < {} in every step", ("playback.rhsv", 
 fig("eval.playback.printed-stop-rule", "from here it stops after one step, {} m from home", "playback.rhsv.printed",
     from_result(lambda r: [r.json("run/run.json")["final_error_m"]]))
 
+# -- Whole-image methods: compass errors (psi) and route following ---------------------------
+PSI = ["field", "{src}/datasets/room-panorama", "--home", "g_4_8", "--method", "alv,mfdid,warping,minwarping",
+       "--compass-error", "--out", "psi.csv", "--threads", "{threads}"]
+run("field.psi", "fast", *PSI)
+run("field.psi.rotated", "fast", *PSI, "--rotate-views")
+run("field.psi.no-compass", "fast", *PSI, "--rotate-views", "--ignore-compass")
+
+
+def psi_row(r, method):
+    s = field_summary_of(r, "psi.json", method)
+    return [s["aae_mean_deg"], s["compass_error_mean_deg"], s["compass_error_median_deg"]]
+
+
+def field_summary_of(r, name, method):
+    return next(s for s in r.json(name)["summaries"] if s["method"] == method)
+
+
+for method in ("alv", "mfdid", "warping", "minwarping"):
+    fig("holistic.psi." + method, "| `%s` | {} | {} | {} | {} | {} | {} |" % method, ("field.psi", "field.psi.rotated"),
+        from_result(lambda rs, m=method: psi_row(rs[0], m) + psi_row(rs[1], m)),
+        labels=["aae", "psi_mean", "psi_median", "rot_aae", "rot_psi_mean", "rot_psi_median"])
+fig("holistic.psi.no-compass",
+    "`alv` has no compass and fails at all {} cells, and `mfdid` aligns by the RIDF instead: its ψ rises to a mean "
+    "of {} degrees and its AAE to {}", "field.psi.no-compass",
+    from_result(lambda r: [field_summary_of(r, "psi.json", "alv")["failed"],
+                           field_summary_of(r, "psi.json", "mfdid")["compass_error_mean_deg"],
+                           field_summary_of(r, "psi.json", "mfdid")["aae_mean_deg"]]),
+    labels=["alv_failed", "mfdid_psi", "mfdid_aae"])
+
+
+def minwarping_wrong(r):
+    rows = [x for x in r.csv("psi.csv") if x["method"] == "minwarping"]
+    wrong = [x for x in rows if float(x["compass_error_deg"]) > 20]
+    ends = [x for x in wrong if int(x["j"]) <= 3 or int(x["j"]) >= 13]
+    errors = sorted(float(x["error_deg"]) for x in wrong)
+    mid = len(errors) // 2
+    median = errors[mid] if len(errors) % 2 else 0.5 * (errors[mid - 1] + errors[mid])
+    return [len(wrong), len(rows), min(float(x["compass_error_deg"]) for x in wrong),
+            max(float(x["compass_error_deg"]) for x in wrong), len(ends), median]
+
+
+fig("holistic.psi.minwarping-far",
+    "at {} of the {} cells it is wrong by {} to {} degrees, {} of them in the four rows at either end of the grid "
+    "(1.5 to 2.4 m from home). Its home direction at those cells is off by a median of {} degrees",
+    "field.psi", from_result(minwarping_wrong),
+    labels=["wrong", "cells", "min_deg", "max_deg", "at_ends", "direction_median"],
+    why="README rounding; 'wrong' is a compass error above 20 degrees")
+run("route.bob", "fast", "route", "{data}/bob-example_route", "--rotate-queries", "--json", shared=True)
+fig("holistic.route.bob",
+    "and the mean heading error is {} degrees (largest {})", "route.bob",
+    from_result(lambda r: (lambda j: [j["mean_heading_error_deg"], j["max_heading_error_deg"]])(json.loads(r.stdout))),
+    labels=["mean_deg", "max_deg"])
+fig("holistic.route.bob-neighbour", "Each query matches its {} cm neighbour", "route.bob",
+    from_result(lambda r: [100 * max(q["match_distance_m"] for q in json.loads(r.stdout)["results"])]),
+    why="README rounding of the largest match distance in cm")
+for key, world, waypoints, start in [("field", "field", "-3,-3;2,-3;2,1", "-3,-2.75,35"),
+                                     ("room", "room-grid", "-1,-2;1,-2;1,2;-1,2", "-0.9,-1.9,-60")]:
+    run("route." + key, "fast", "route", "--world", world, "--waypoints", waypoints, "--start", start, "--out", "run",
+        "--threads", "{threads}")
+    fig("holistic.route." + key,
+        '| `route --world %s --waypoints "%s" --start %s --out run` | end-reached in {} steps, mean {} m from the '
+        "route (max {} m) |" % (world, waypoints, start), "route." + key,
+        from_result(lambda r: (lambda j: [integer(j["steps"]), j["mean_route_distance_m"], j["max_route_distance_m"]]
+                               if j["stop_reason"] == "end-reached" else [None, None, None])(r.json("run/run.json"))),
+        labels=["steps", "mean_m", "max_m"])
+
 # -- Data formats: import_test's measured SGBM depth and unwrapping ----------------------------
 gtest("import.sgbm", "fast", "import_test", "ImportStereo.SgbmDepthMatchesSimulatorTruth")
 fig("formats.sgbm",
