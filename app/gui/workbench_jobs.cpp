@@ -32,7 +32,8 @@ PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int cur
   job.current = current;
   job.home_snapshot = h;
   job.current_snapshot = c;
-  PairComparison matched = matchPair(*ds, h, c, options, cache);
+  // With the grid neighbours, so that did can run on any pair the user picks (a few more images).
+  PairComparison matched = matchPair(*ds, h, c, options, cache, /*test_views=*/true);
   ctx.throwIfCancelled();
   job.input = std::make_shared<HomingInput>(std::move(matched.input));
   job.pair = std::make_shared<PairMatches>(std::move(matched.pair));

@@ -4,6 +4,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 hominglab_add_library(hl_holistic
   SOURCES
+    did.cpp
     image_difference.cpp
     mfdid.cpp
     perfect_memory.cpp

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "geometry/angles.h"
+#include "holistic/did.h"
 #include "holistic/mfdid.h"
 
 namespace hl {
@@ -42,6 +43,12 @@ std::optional<Prepared> prepare(const HomingInput& in, const PanoramaPrep& prep,
 std::string RidfOptions::check() const { return prep.check(); }
 
 std::string MfdidOptions::check() const { return prep.check(); }
+
+std::string DidOptions::check() const {
+  if (std::string e = prep.check(); !e.empty()) return e;
+  if (!(std::isfinite(test_step) && test_step > 0)) return "did.test_step_m must be positive";
+  return {};
+}
 
 std::string WarpingOptions::check() const {
   if (std::string e = prep.check(); !e.empty()) return e;
@@ -83,6 +90,45 @@ HomingVector MfdidMethod::run(const HomingInput& in) const {
   if (!(std::hypot(g.gx, g.gy) > 1e-12))
     return failure(HomingStatus::Degenerate, "the image distance has no gradient (at home?)", in.matches.size());
   v.direction = wrap(g.direction() + applied);  // home frame -> current frame
+  v.heading_change = turn;
+  return v;
+}
+
+HomingVector DidMethod::run(const HomingInput& in) const {
+  HomingVector v;
+  const auto p = prepare(in, o_.prep, &v);
+  if (!p) return v;
+  const size_t n = in.matches.size();
+  if (in.test_views.size() < 2)
+    return failure(HomingStatus::Degenerate,
+                   "needs views a short step away: grid neighbours (field, home) or test steps (playback in a world)",
+                   n);
+  double turn = 0.0;  // wrap(theta_home - theta_current)
+  if (o_.use_compass && in.home_compass && in.current_compass) {
+    turn = wrap(*in.home_compass - *in.current_compass);
+  } else {
+    turn = ridfMinimum(rotationalIdf(p->home, p->current, o_.ridf_metric), p->home.step()).heading_change;
+    v.reason = "aligned by the RIDF (no compass in both views)";
+  }
+  const double d0 = imageDifference(p->home.pixels, alignToHome(p->current, turn).pixels, o_.metric);
+  std::vector<DidSample> samples;
+  try {
+    for (const TestView& t : in.test_views) {
+      const HolisticImage h = preparePanorama(t.view, o_.prep);
+      if (h.pixels.size() != p->home.pixels.size())
+        return failure(HomingStatus::Degenerate, "a test view differs in size", n);
+      // A test view facing theta_current + turn_k needs theta_home - that to reach the home's orientation.
+      samples.push_back(
+          {t.offset, imageDifference(p->home.pixels, alignToHome(h, wrap(turn - t.turn)).pixels, o_.metric)});
+    }
+  } catch (const std::invalid_argument& e) {
+    return failure(HomingStatus::Degenerate, std::string("test view: ") + e.what(), n);
+  }
+  const std::optional<Eigen::Vector2d> g = didGradient(d0, samples);
+  if (!g) return failure(HomingStatus::Degenerate, "the test views lie on one line: no gradient across it", n);
+  if (!(g->norm() > 1e-12))
+    return failure(HomingStatus::Degenerate, "the image distance has no gradient (at home?)", n);
+  v.direction = std::atan2(-g->y(), -g->x());  // the offsets are in the current frame
   v.heading_change = turn;
   return v;
 }

@@ -5,6 +5,7 @@
 //
 //   hl::HomingVector v = hl::MinWarpingMethod({}).compute(input);   // direction and heading change
 //   hl::HomingVector h = hl::RidfMethod({}).compute(input);         // heading change only
+//   hl::HomingVector d = hl::DidMethod({}).compute(input);          // needs input.test_views
 
 #include <string>
 
@@ -28,6 +29,16 @@ struct MfdidOptions {
   PanoramaPrep prep{.width = 180};
   bool use_compass = true;                 // align by the views' compasses when both have one, else by the RIDF
   IdfMetric ridf_metric = IdfMetric::Rms;  // of the RIDF alignment
+  std::string check() const;
+};
+
+// Descent in image distances from test views (Zeil, Hofmann & Chahl 2003).
+struct DidOptions {
+  PanoramaPrep prep{.width = 180};
+  IdfMetric metric = IdfMetric::Rms;
+  bool use_compass = true;                 // align by the views' compasses when both have one, else by the RIDF
+  IdfMetric ridf_metric = IdfMetric::Rms;  // of the RIDF alignment
+  double test_step = 0.1;                  // m, playback in a world: the two test steps' length
   std::string check() const;
 };
 
@@ -69,6 +80,18 @@ class MfdidMethod : public HomingMethod {
 
  private:
   MfdidOptions o_;
+};
+
+class DidMethod : public HomingMethod {
+ public:
+  explicit DidMethod(DidOptions o = {}) : o_(o) {}
+  std::string name() const override { return "did"; }
+
+ protected:
+  HomingVector run(const HomingInput& input) const override;
+
+ private:
+  DidOptions o_;
 };
 
 class MinWarpingMethod : public HomingMethod {

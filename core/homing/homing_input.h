@@ -11,6 +11,8 @@
 //   hl::HomingVector v = method->compute(in);
 
 #include <optional>
+
+#include <Eigen/Core>
 #include <vector>
 
 #include "dataset/dataset.h"
@@ -29,6 +31,14 @@ struct TrackedFrame {
   std::vector<std::optional<double>> bearings;  // parallel to HomingInput::matches
 };
 
+// A panorama taken a short known step from the current view, for DID (Zeil et al. 2003):
+// a grid neighbour, or a test step in a world.
+struct TestView {
+  View view;
+  Eigen::Vector2d offset{0, 0};  // m, where it was taken, in the current robot frame
+  double turn = 0.0;             // rad, its heading minus the current view's
+};
+
 struct HomingInput {
   std::vector<Correspondence> matches;
   std::optional<Tilt> home_tilt;          // rad, IMU at home (p_level = Ry(pitch) Rx(roll) p)
@@ -43,6 +53,8 @@ struct HomingInput {
   // The matched view's images when it is a 360-degree panorama, for the whole-image methods
   // (core/holistic); unset otherwise.
   std::optional<View> home_panorama, current_panorama;
+  // Views a short step away, for the methods that declare MethodInfo::test_views (did).
+  std::vector<TestView> test_views;
 };
 
 }  // namespace hl

@@ -32,6 +32,7 @@ struct HomingOptions {
   GradientOptions gradient;             // "grad-aw", "grad-nw", "grad-kw" (weighting set by the name)
   RigidOptions rigid;                   // "rigid"
   RidfOptions ridf;                     // "ridf"
+  DidOptions did;                       // "did"
   MfdidOptions mfdid;                   // "mfdid"
   WarpingOptions warping;               // "warping"
   MinWarpingOptions minwarping;         // "minwarping"

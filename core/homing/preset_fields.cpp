@@ -92,6 +92,17 @@ void addHolistic(OptionTable<HomingOptions>& t) {
       r, [](auto& o) -> auto& { return o.ridf.prep; });
   r.enumeration("metric", HL_OPTION(o.ridf.metric), idfMetricFromString, metrics,
                 {.help = "image difference: mean absolute, RMS, or 1 - correlation", .source = kZeil});
+  OptionTableBuilder<HomingOptions> d(t, "did");
+  addPrep(
+      d, [](auto& o) -> auto& { return o.did.prep; });
+  d.enumeration("metric", HL_OPTION(o.did.metric), idfMetricFromString, metrics,
+                {.help = "image difference: mean absolute, RMS, or 1 - correlation", .source = kZeil});
+  d.flag("use_compass", HL_OPTION(o.did.use_compass),
+         {.help = "align by the views' compasses when both have one (else by the RIDF)", .source = kZeil});
+  d.enumeration("ridf_metric", HL_OPTION(o.did.ridf_metric), idfMetricFromString, metrics,
+                {.help = "image difference of the RIDF alignment", .source = kZeil});
+  d.metres("test_step_m", HL_OPTION(o.did.test_step),
+           {.help = "playback in a world: length of the two test steps (ahead and to the left)", .source = kZeil});
   OptionTableBuilder<HomingOptions> m(t, "mfdid");
   addPrep(
       m, [](auto& o) -> auto& { return o.mfdid.prep; });

@@ -38,6 +38,7 @@ struct MethodInfo {
   std::function<std::string(const HomingOptions&)> check;  // "" if its options are valid
   std::function<std::unique_ptr<HomingMethod>(const HomingOptions&)> make;
   bool whole_image = false;  // compares the panoramas themselves (core/holistic), not matches
+  bool test_views = false;   // needs HomingInput::test_views: views a short step away (did)
 };
 
 // In the order tables and help list them.

@@ -9,4 +9,5 @@ hominglab_add_library(hl_pipeline
     match_drawing.cpp
     match_quality.cpp
     pair_matching.cpp
+    test_views.cpp
   DEPS hl_features hl_homing hl_dataset hl_jobs opencv_core opencv_imgproc)

@@ -30,10 +30,12 @@ struct PairComparison {
   std::vector<MethodResult> results;  // one per method, in the order asked for
 };
 
-// Match the pair and build its input and truth. Throws std::invalid_argument for invalid
-// feature options and as matchSnapshots does (unknown view, unreadable image).
+// Match the pair and build its input and truth; with `test_views`, also the current cell's grid
+// neighbours for DID (pipeline/test_views.h; comparePair adds them when a method needs them).
+// Throws std::invalid_argument for invalid feature options and as matchSnapshots does
+// (unknown view, unreadable image).
 PairComparison matchPair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
-                         const FeatureOptions& features, FeatureCache* cache);
+                         const FeatureOptions& features, FeatureCache* cache, bool test_views = false);
 
 // matchPair, then every method. Every method name and its options are checked before any
 // work (std::invalid_argument naming the method).

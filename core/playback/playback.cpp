@@ -13,6 +13,7 @@
 #include "homing/rhsv.h"
 #include "jobs/timing.h"
 #include "nav/sonar_histogram.h"
+#include "pipeline/test_views.h"
 #include "playback/home_matcher.h"
 #include "playback/match_tracker.h"
 
@@ -38,6 +39,26 @@ struct Motion {
   std::optional<double> travel;
   bool collided = false, left_area = false, blocked = false;
 };
+
+// DID's views a short step away. On a grid database, the shown cell's neighbours; in a world,
+// two test steps (ahead and to the left) rendered at the true pose: the robot steps out and
+// back, collisions ignored, sensors drawn from a stream of their own so the run's stays aligned.
+std::vector<TestView> testViews(const Environment& env, const Observation& obs, const Pose& truth, double step,
+                                unsigned long long seed, int k) {
+  if (const auto* grid = dynamic_cast<const GridEnvironment*>(&env)) {
+    const Snapshot* s = grid->dataset().find(obs.source);
+    return s ? gridTestViews(grid->dataset(), *s, obs.view.spec.name) : std::vector<TestView>{};
+  }
+  Rng rng(hashCombine(hashCombine(seed, 0x74657374ULL), static_cast<unsigned long long>(k)));  // "test"
+  std::vector<TestView> out;
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(step, 0), Eigen::Vector2d(0, step)}) {
+    Pose p = truth;
+    p.x += std::cos(truth.heading) * d.x() - std::sin(truth.heading) * d.y();
+    p.y += std::sin(truth.heading) * d.x() + std::cos(truth.heading) * d.y();
+    out.push_back({env.observe(p, rng).view, d, 0.0});
+  }
+  return out;
+}
 
 void record(Motion& m, const MoveResult& r) {
   m.collided = m.collided || r.collided;
@@ -130,6 +151,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
                         const PlaybackOptions& options, FeatureCache* cache, const JobContext& ctx) {
   if (const std::string e = options.check(); !e.empty()) throw std::invalid_argument("PlaybackOptions: " + e);
   const MotionKind kind = methodInfo(options.method).motion;  // throws for an unknown method
+  const bool needs_test_views = methodInfo(options.method).test_views;
   if (kind == MotionKind::HeadingOnly)
     throw std::invalid_argument("method '" + options.method +
                                 "' is a visual compass (heading change only) and cannot drive home; try minwarping");
@@ -183,6 +205,7 @@ PlaybackRun runPlayback(const Environment& env, const Observation& home, const P
     if (home.view.spec.kind == ViewKind::Panorama && obs.view.spec.kind == ViewKind::Panorama) {
       in.home_panorama = home.view;  // the whole-image methods compare the images themselves
       in.current_panorama = obs.view;
+      if (needs_test_views) in.test_views = testViews(env, obs, s.pose, options.homing.did.test_step, options.seed, k);
     }
     // Wide-baseline matching every step, or once per tracked run (again while a tracked
     // method has not started: nothing else can start it).

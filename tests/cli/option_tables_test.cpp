@@ -67,8 +67,8 @@ TEST(OptionTables, EveryStructFieldHasARow) {
   EXPECT_EQ(memberCount<MotionNoise>(), 3);
   EXPECT_EQ(rowsIn(playbackOptionTable(), "motion"), 3);
   // HomingOptions: one section per member.
-  EXPECT_EQ(memberCount<HomingOptions>(), 13);
-  EXPECT_EQ(static_cast<int>(presetSections().size()), 13);
+  EXPECT_EQ(memberCount<HomingOptions>(), 14);
+  EXPECT_EQ(static_cast<int>(presetSections().size()), 14);
   const auto& h = presetFields();
   // hsv: 8 own members (ransac aside) + RigidRansacOptions' 5.
   EXPECT_EQ(memberCount<HsvOptions>(), 9);
@@ -78,6 +78,10 @@ TEST(OptionTables, EveryStructFieldHasARow) {
   EXPECT_EQ(memberCount<RhsvOptions>(), 6);
   EXPECT_EQ(memberCount<SonarHistogramOptions>(), 7);
   EXPECT_EQ(rowsIn(h, "rhsv"), 13 + 4 + 7);
+  // did: the panorama preparation's 4 rows + 4 own.
+  EXPECT_EQ(memberCount<DidOptions>(), 5);
+  EXPECT_EQ(memberCount<PanoramaPrep>(), 4);
+  EXPECT_EQ(rowsIn(h, "did"), 4 + 4);
   EXPECT_EQ(memberCount<ArgyrosOptions>(), 3);
   EXPECT_EQ(rowsIn(h, "argyros"), 3);
   EXPECT_EQ(memberCount<GoedemeRansacOptions>(), 7);

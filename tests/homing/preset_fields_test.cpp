@@ -66,9 +66,9 @@ TEST(PresetFields, CoverEveryPresetKeyInOrder) {
   EXPECT_EQ(presetField("rigid.level").kind, OptionKind::Flag);
   EXPECT_EQ(presetField("argyros.max_pairs").kind, OptionKind::Integer);
   EXPECT_EQ(presetField("predsearch.cost").choices, (std::vector<std::string>{"squared", "absolute"}));
-  const std::vector<std::string> sections{"hsv",   "rhsv",       "argyros",   "goedeme-ransac", "goedeme-ekf",
-                                          "alv",   "predsearch", "gradient",  "rigid",          "ridf",
-                                          "mfdid", "warping",    "minwarping"};
+  const std::vector<std::string> sections{"hsv", "rhsv",       "argyros",  "goedeme-ransac", "goedeme-ekf",
+                                          "alv", "predsearch", "gradient", "rigid",          "ridf",
+                                          "did", "mfdid",      "warping",  "minwarping"};
   EXPECT_EQ(presetSections(), sections);
 }
 

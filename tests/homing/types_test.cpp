@@ -42,7 +42,7 @@ TEST(HomingVector, FailureCarriesReasonAndSizedFlags) {
 
 TEST(Registry, EveryNameMakesAMethodOfThatName) {
   const auto names = methodNames();
-  EXPECT_EQ(names.size(), 15u);
+  EXPECT_EQ(names.size(), 16u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   for (const auto& n : names) {
     const auto m = makeMethod(n);

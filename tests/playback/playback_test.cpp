@@ -89,6 +89,23 @@ TEST(Playback, WholeImageMethodsHomeOnTheirOwnPanoramas) {
     EXPECT_LT(r.final_error, 0.5) << r.stop_reason;  // from 1.75 m
   }
   EXPECT_THROW(run(room, home, start, options("ridf", 5)), std::invalid_argument);  // a compass cannot drive
+  // DID renders its two test steps at every view; its catchment is smaller, so start nearer.
+  const PlaybackRun did = run(room, home, {.x = 0.6, .y = 0.5, .heading = deg2rad(120.0)}, options("did", 20));
+  ASSERT_FALSE(did.steps.empty());
+  EXPECT_EQ(did.steps[0].vector.status, HomingStatus::Ok) << did.steps[0].vector.reason;
+  EXPECT_LT(did.final_error, 0.3) << did.stop_reason;  // from 0.78 m
+}
+
+TEST(Playback, DidOnAGridReadsTheShownCellsNeighbours) {
+  const Dataset ds = loadDataset(test::sourceRoot() / "datasets/room-panorama");
+  const GridEnvironment grid(ds, 0);
+  const Snapshot& h = *ds.find("g_4_8");
+  const PlaybackRun r =
+      runPlayback(grid, grid.observeSnapshot(h), *h.ground_truth, *ds.find("g_6_10")->ground_truth, options("did", 10),
+                  nullptr);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_EQ(r.steps[0].vector.status, HomingStatus::Ok) << r.steps[0].vector.reason;
+  EXPECT_TRUE(r.reached) << r.stop_reason << " " << r.final_error;
 }
 
 TEST(Playback, RhsvSonarAvoidsTheBarrierHsvHits) {

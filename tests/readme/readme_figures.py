@@ -495,15 +495,29 @@ for method, cells in [("hsv", "{} {} - - - {} {t}"), ("rhsv", "{} {} - - - {} {t
                       ("alv", "{} {} {} {} {} {} {t}"), ("predsearch", "{} {} {} {} {} {} {t}"),
                       ("grad-aw", "{} {} {} {} {} {} {t}"), ("grad-nw", "{} {} {} {} {} {} {t}"),
                       ("grad-kw", "{} {} {} {} {} {} {t}"), ("rigid", "{} {} - - - {} {t}"),
-                      ("mfdid", "{} {} {} {} {} {} {t}"), ("warping", "{} {} {} {} {} {} {t}"),
+                      ("did", "{} {} {} {} {} {} {t}"), ("mfdid", "{} {} {} {} {} {} {t}"), ("warping", "{} {} {} {} {} {} {t}"),
                       ("minwarping", "{} {} {} {} {} {} {t}")]:
     labels = [c for tok, c in zip(cells.split(), ["cells", "failed", "aae", "median", "p90", "rr", "ms"]) if tok == "{}"]
     fig("eval.field.g_4_8." + method, "g_4_8 %s %s" % (method, cells), "field.g_4_8", same(), labels=labels)
 fig("eval.field.g_4_8.plots", "wrote field.csv, field.json and {} plot files", "field.g_4_8", same())
+def did_by_distance(r):
+    rows = [x for x in r.csv("field.csv") if x["method"] == "did"]
+    hx, hy = -1.35 + 4 * 0.3, -2.4 + 8 * 0.3
+    dist = lambda x: math.hypot(float(x["x_m"]) - hx, float(x["y_m"]) - hy)
+    near = [float(x["error_deg"]) for x in rows if dist(x) < 0.9]
+    far = [float(x["error_deg"]) for x in rows if dist(x) > 1.35]
+    return [len(near), sum(near) / len(near), len(far), sum(far) / len(far)]
+
+
+fig("eval.field.did-near-far",
+    "its AAE over the {} cells within 0.9 m of home is {} degrees, but over the {} cells beyond 1.35 m it is {}",
+    "field.g_4_8", from_result(did_by_distance), labels=["near_cells", "near_aae", "far_cells", "far_aae"],
+    why="README rounding; g_4_8 is at (-0.15, 0.0) on the room-panorama grid (origin -1.35, -2.4, spacing 0.3)")
+
 run("field.catchment", "fast", "field", "{src}/datasets/room-panorama", "--home", "g_5_8,g_0_0", "--method",
-    "alv,argyros,mfdid,warping,minwarping", "--catchment", "--out", "c.csv", "--threads", "{threads}")
+    "alv,argyros,did,mfdid,warping,minwarping", "--catchment", "--out", "c.csv", "--threads", "{threads}")
 for home in ["g_5_8", "g_0_0"]:
-    for method in ["alv", "argyros", "mfdid", "warping", "minwarping"]:
+    for method in ["alv", "argyros", "did", "mfdid", "warping", "minwarping"]:
         fig("eval.field.catchment.%s.%s" % (home, method), "%s %s {} {} {} {} {} {} {t} {} {}" % (home, method),
             "field.catchment", same(), labels=["cells", "failed", "aae", "median", "p90", "rr", "catchment_cells",
                                                "catchment_m2"])
