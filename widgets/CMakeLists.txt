@@ -15,6 +15,7 @@ hominglab_add_library(hl_widgets
     elided_label.cpp
     display_format.cpp
     false_colour.cpp
+    image_difference_panel.cpp
     image_view.cpp
     map_legend.cpp
     map_painter.cpp

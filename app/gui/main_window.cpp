@@ -30,6 +30,7 @@
 #include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
 #include "widgets/elided_label.h"
+#include "widgets/image_difference_panel.h"
 #include "widgets/map_view.h"
 #include "widgets/options_panel.h"
 #include "widgets/playback_controls.h"
@@ -90,8 +91,9 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
       view3d_(new View3D),
       options_panel_(new OptionsPanel),
       playback_(new PlaybackPanel),
+      idf_(new ImageDifferencePanel),
       workbench_(new Workbench([this] { return validOptions(); }, cachePath(options_.cache_path), this)),
-      router_(new PanelRouter({dataset_panel_, matches_, results_, map_, view3d_, options_panel_, playback_},
+      router_(new PanelRouter({dataset_panel_, matches_, results_, map_, view3d_, options_panel_, playback_, idf_},
                               workbench_, this)),
       cancel_(new QToolButton),
       status_info_(new ElidedLabel),

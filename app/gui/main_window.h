@@ -36,6 +36,7 @@ class QToolButton;
 namespace hl {
 class CorrespondenceView;
 class DatasetPanel;
+class ImageDifferencePanel;
 class ElidedLabel;
 class MapView;
 class OptionsPanel;
@@ -93,6 +94,7 @@ class MainWindow : public QMainWindow {
   View3D* view3d() const { return view3d_; }
   OptionsPanel* optionsPanel() const { return options_panel_; }
   PlaybackPanel* playbackPanel() const { return playback_; }
+  ImageDifferencePanel* imageDifferencePanel() const { return idf_; }
   PlaybackControls* playbackControls() const;
   Workbench* workbench() const { return workbench_; }
   // The method whose flags colour the correspondence lines (the results table's selection).
@@ -168,6 +170,7 @@ class MainWindow : public QMainWindow {
   View3D* view3d_;
   OptionsPanel* options_panel_;
   PlaybackPanel* playback_;
+  ImageDifferencePanel* idf_;
   Workbench* workbench_;
   PanelRouter* router_;
   PlaybackOptions last_valid_options_;

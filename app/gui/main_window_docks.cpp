@@ -14,6 +14,7 @@
 #include "panel_router.h"
 #include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
+#include "widgets/image_difference_panel.h"
 #include "widgets/map_view.h"
 #include "widgets/options_panel.h"
 #include "widgets/playback_panel.h"
@@ -56,9 +57,11 @@ void MainWindow::buildDocks() {
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   QDockWidget* sensors = addDock(scroll, tr("Sensors"), "sensorsDock", Qt::RightDockWidgetArea);
+  QDockWidget* idf = addDock(idf_, tr("Image difference"), "imageDifferenceDock", Qt::RightDockWidgetArea);
   tabifyDockWidget(map, view3d);
   tabifyDockWidget(view3d, snapshot);
   tabifyDockWidget(snapshot, sensors);
+  tabifyDockWidget(sensors, idf);
   map->raise();
 
   QDockWidget* results = addDock(results_, tr("Results"), "resultsDock", Qt::BottomDockWidgetArea);

@@ -4,6 +4,7 @@
 
 #include "widgets/correspondence_view.h"
 #include "widgets/dataset_panel.h"
+#include "widgets/image_difference_panel.h"
 #include "widgets/map_view.h"
 #include "widgets/options_panel.h"
 #include "widgets/playback_panel.h"
@@ -68,6 +69,8 @@ void PanelRouter::connectWorkbench() {
     emit statusMessage(tr("%1: %2 cells").arg(title).arg(p_.map->fieldArrowCount()), 10000);
   });
   connect(wb, &Workbench::playbackReady, this, &PanelRouter::showPlayback);
+  connect(wb, &Workbench::idfMapReady, this, [this](const IdfMap& m) { p_.idf->setIdfMap(m); });
+  connect(wb, &Workbench::idfMapUnavailable, this, [this](const QString& why) { p_.idf->clearIdfMap(why); });
   connect(wb, &Workbench::cursorChanged, this, &PanelRouter::showCursor);
   connect(wb, &Workbench::errorOccurred, this, &PanelRouter::errorReported);
   connect(wb, &Workbench::statusMessage, this, [this](const QString& m) { emit statusMessage(m, 10000); });
@@ -101,6 +104,8 @@ void PanelRouter::clearPanels(const std::shared_ptr<const Dataset>& dataset) {
   p_.view3d->clear();
   p_.playback->clear();  // emits nothing: there is no step to recompute
   p_.matches->setPair(nullptr);
+  p_.idf->clearRidf(tr("No pair."));
+  p_.idf->clearIdfMap(tr("No home."));
   if (dataset) p_.matches->showMessage(tr("Choose a home and a current snapshot."));
 }
 
@@ -108,6 +113,12 @@ void PanelRouter::showPair(const PairJob& pair) {
   if (pair.step < 0) showDatasetOnMap();
   p_.matches->setPair(pair.pair);
   p_.matches->clearFlags();
+  if (pair.ridf)
+    p_.idf->setRidf(*pair.ridf);
+  else
+    p_.idf->clearRidf(QString::fromStdString(pair.ridf_note));
+  // A playback step's view is rendered between cells: no cell to mark.
+  p_.idf->setCurrentCell(pair.step < 0 ? pair.current_snapshot.cell : std::nullopt);
   if (pair.home >= 0) {
     p_.dataset->setHome(pair.home);
     p_.map->setHome(pair.home);

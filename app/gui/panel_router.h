@@ -19,6 +19,7 @@
 namespace hl {
 class CorrespondenceView;
 class DatasetPanel;
+class ImageDifferencePanel;
 class MapView;
 class OptionsPanel;
 class PlaybackPanel;
@@ -40,6 +41,7 @@ struct Panels {
   View3D* view3d;
   OptionsPanel* options;
   PlaybackPanel* playback;
+  ImageDifferencePanel* idf;
 };
 
 class PanelRouter : public QObject {

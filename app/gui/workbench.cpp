@@ -12,7 +12,8 @@ namespace hl::gui {
 namespace {
 
 const QString kPairSlot = QStringLiteral("match"), kMethodsSlot = QStringLiteral("methods"),
-              kFieldSlot = QStringLiteral("field"), kPlaybackSlot = QStringLiteral("playback");
+              kFieldSlot = QStringLiteral("field"), kPlaybackSlot = QStringLiteral("playback"),
+              kIdfSlot = QStringLiteral("idf");
 
 std::shared_ptr<FeatureCache> openCache(const QString& path) {
   if (path.isEmpty()) return nullptr;
@@ -47,6 +48,29 @@ void Workbench::setHome(int snapshot) {
   jobs_.cancel(kFieldSlot);  // the old home's field
   field_.clear();
   startPairJob();
+  startIdfMapJob();
+}
+
+void Workbench::startIdfMapJob() {
+  if (!dataset_ || home_ < 0) return;
+  if (!dataset_->grid) {
+    emit idfMapUnavailable(tr("The image difference map needs a grid database."));
+    return;
+  }
+  const PlaybackOptions o = options_();
+  const int v = dataset_->viewIndex(o.features.view.empty() ? dataset_->views.front().name : o.features.view);
+  if (v < 0 || dataset_->views[static_cast<size_t>(v)].kind != ViewKind::Panorama) {
+    emit idfMapUnavailable(tr("The image difference map needs a panorama view."));
+    return;
+  }
+  emit idfMapUnavailable(tr("Computing the image differences to home…"));
+  jobs_.start<IdfMap>(
+      kIdfSlot, tr("Image differences"),
+      [ds = dataset_, h = home_, view = o.features.view, r = o.homing.ridf](const JobContext& ctx) {
+        return idfMapJob(ds, h, view, r, ctx);
+      },
+      [this](IdfMap m) { emit idfMapReady(m); },
+      [this](const QString& e) { emit idfMapUnavailable(tr("No image difference map: %1").arg(e)); });
 }
 
 void Workbench::setCurrent(int snapshot) {
@@ -94,8 +118,11 @@ void Workbench::startPairJob() {
   jobs_.cancel(kMethodsSlot);  // its input is about to change
   jobs_.start<PairJob>(
       kPairSlot, tr("Matching"),
-      [ds = dataset_, h = home_, c = current_, f = o.features, cache = cache_](const JobContext& ctx) {
-        return matchPairJob(ds, h, c, f, cache.get(), ctx);
+      [ds = dataset_, h = home_, c = current_, f = o.features, r = o.homing.ridf,
+       cache = cache_](const JobContext& ctx) {
+        PairJob job = matchPairJob(ds, h, c, f, cache.get(), ctx);
+        addRidfCurve(job, r);
+        return job;
       },
       [this](PairJob job) { pairDone(std::move(job)); },
       [this](const QString& e) {
@@ -201,8 +228,10 @@ void Workbench::setCursor(int step) {
   auto pb = std::make_shared<PlaybackJob>(*playback_);
   jobs_.start<PairJob>(
       kPairSlot, tr("Matching step %1").arg(step),
-      [pb, step, f = options_().features, cache = cache_](const JobContext& ctx) {
-        return playbackStepJob(*pb, step, f, cache.get(), ctx);
+      [pb, step, o = options_(), cache = cache_](const JobContext& ctx) {
+        PairJob job = playbackStepJob(*pb, step, o.features, cache.get(), ctx);
+        addRidfCurve(job, o.homing.ridf);
+        return job;
       },
       [this](PairJob job) { pairDone(std::move(job)); },
       [this](const QString& e) {

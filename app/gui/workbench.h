@@ -70,12 +70,16 @@ class Workbench : public QObject {
   void fieldStarted(const QString& method);
   void fieldReady(const std::vector<hl::FieldRow>& rows, const QString& title);
   void playbackReady(const hl::gui::PlaybackJob& run);
+  // The home's image difference map (grid databases with a panorama view), or why there is none.
+  void idfMapReady(const hl::IdfMap& map);
+  void idfMapUnavailable(const QString& why);
   void cursorChanged(int step);
   void errorOccurred(const QString& title, const QString& message);
   void statusMessage(const QString& text);
 
  private:
   void startPairJob();
+  void startIdfMapJob();
   void pairDone(PairJob job);
 
   OptionsSource options_;

@@ -46,6 +46,32 @@ PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int cur
   return job;
 }
 
+void addRidfCurve(PairJob& job, const RidfOptions& options) {
+  job.ridf.reset();
+  if (!job.input || !job.input->home_panorama || !job.input->current_panorama) {
+    job.ridf_note = "The rotational IDF needs two panoramas; this view is not one.";
+    return;
+  }
+  try {
+    const HolisticImage h = preparePanorama(*job.input->home_panorama, options.prep);
+    const HolisticImage c = preparePanorama(*job.input->current_panorama, options.prep);
+    if (h.pixels.size() != c.pixels.size()) {
+      job.ridf_note = "The two panoramas differ in size.";
+      return;
+    }
+    job.ridf = ridfCurve(h, c, options.metric);
+    job.ridf_note.clear();
+  } catch (const std::invalid_argument& e) {
+    job.ridf_note = e.what();
+  }
+}
+
+IdfMap idfMapJob(const std::shared_ptr<const Dataset>& ds, int home, const std::string& view,
+                 const RidfOptions& options, const JobContext& ctx) {
+  if (!ds) throw std::invalid_argument("no dataset open");
+  return idfMap(*ds, snapshotAt(*ds, home, "home").id, view, options, ctx);
+}
+
 std::vector<MethodResult> methodsJob(const HomingInput& input, const std::vector<std::string>& methods,
                                      const HomingOptions& options, const std::optional<HomingTruth>& truth,
                                      const JobContext& ctx) {

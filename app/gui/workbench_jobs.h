@@ -13,10 +13,13 @@
 
 #include "dataset/dataset.h"
 #include "eval/grid_field.h"
+#include "eval/idf_map.h"
 #include "eval/playback_request.h"
 #include "features/feature_cache.h"
 #include "geometry/pose.h"
+#include "holistic/image_difference.h"
 #include "homing/comparison.h"
+#include "homing/holistic_methods.h"
 #include "homing/homing_input.h"
 #include "jobs/progress.h"
 #include "pipeline/pair_matching.h"
@@ -34,7 +37,17 @@ struct PairJob {
   std::optional<double> current_heading;     // rad, world: to draw robot-frame vectors on the map
   int home = -1, current = -1;               // snapshot indices; -1 for a playback step's rendered view
   int step = -1;                             // playback step, or -1
+  // The rotational IDF of the pair (the ridf method's preparation and metric), or why there is none.
+  std::optional<RidfCurve> ridf;
+  std::string ridf_note;
 };
+
+// Fills job.ridf from the pair's panoramas, or job.ridf_note with the reason there is none.
+void addRidfCurve(PairJob& job, const RidfOptions& options);
+
+// The IDF of every grid cell to `home` (core/eval/idf_map.h), for the image-difference panel.
+IdfMap idfMapJob(const std::shared_ptr<const Dataset>& ds, int home, const std::string& view,
+                 const RidfOptions& options, const JobContext& ctx);
 
 // Loads the chosen view of both snapshots, extracts (through the cache, may be null) and matches.
 PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int current, const FeatureOptions& options,

@@ -11,6 +11,7 @@ hominglab_add_library(hl_eval
     field_report.cpp
     field_run.cpp
     grid_field.cpp
+    idf_map.cpp
     implied_target.cpp
     playback_output.cpp
     playback_read.cpp

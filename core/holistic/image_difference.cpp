@@ -103,4 +103,12 @@ RidfMinimum ridfMinimum(const std::vector<double>& curve, double step) {
   return m;
 }
 
+RidfCurve ridfCurve(const HolisticImage& home, const HolisticImage& current, IdfMetric metric) {
+  RidfCurve c;
+  c.values = rotationalIdf(home, current, metric);
+  c.step = home.step();
+  c.minimum = ridfMinimum(c.values, c.step);
+  return c;
+}
+
 }  // namespace hl

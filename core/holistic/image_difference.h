@@ -43,4 +43,12 @@ struct RidfMinimum {
 };
 RidfMinimum ridfMinimum(const std::vector<double>& curve, double step);
 
+// The RIDF with its sampling and minimum, as the GUI's image-difference panel draws it.
+struct RidfCurve {
+  std::vector<double> values;  // rotationalIdf: the difference at turn k * step, k = 0 .. n - 1
+  double step = 0.0;           // rad per sample
+  RidfMinimum minimum;
+};
+RidfCurve ridfCurve(const HolisticImage& home, const HolisticImage& current, IdfMetric metric);
+
 }  // namespace hl

@@ -19,7 +19,7 @@ HOMINGLAB_SOURCE_ROOT=$root HOMINGLAB_SCREENSHOT_DIR=$tmp/panels QT_QPA_PLATFORM
   "$build/tests/widgets/gui_workbench_test" --gtest_filter='*LabStereo*:*FieldDraws*:*PlaybackSteps*' >/dev/null
 HOMINGLAB_SOURCE_ROOT=$root HOMINGLAB_SCREENSHOT_DIR=$tmp/panels xvfb-run -a -s "-screen 0 1280x1024x24" \
   "$build/tests/widgets/widgets_view3d_test" >/dev/null
-for panel in correspondences results dataset options map-field map-playback playback view3d; do
+for panel in correspondences results dataset options map-field map-playback playback view3d image-difference; do
   cp "$tmp/panels/$panel.png" "$here/gui-$panel.png"
 done
 "$build/app/cli/hominglab-cli" match "$root/datasets/lab-stereo" --home home-rolled --current g_0_0 --no-cache \

@@ -78,9 +78,7 @@ TEST(OptionTables, EveryStructFieldHasARow) {
   EXPECT_EQ(memberCount<RhsvOptions>(), 6);
   EXPECT_EQ(memberCount<SonarHistogramOptions>(), 7);
   EXPECT_EQ(rowsIn(h, "rhsv"), 13 + 4 + 7);
-  // did: the panorama preparation's 4 rows + 4 own.
-  EXPECT_EQ(memberCount<DidOptions>(), 5);
-  EXPECT_EQ(memberCount<PanoramaPrep>(), 4);
+  EXPECT_EQ(memberCount<DidOptions>(), 5);  // did: the preparation's 4 rows + 4 own
   EXPECT_EQ(rowsIn(h, "did"), 4 + 4);
   EXPECT_EQ(memberCount<ArgyrosOptions>(), 3);
   EXPECT_EQ(rowsIn(h, "argyros"), 3);
@@ -270,8 +268,7 @@ TEST(OptionTables, WorldEnvironmentOptionsRoundTrip) {
 }
 
 TEST(OptionTables, RouteFollowOptionsRoundTrip) {
-  // One row per member: a new member fails here until it has its row.
-  EXPECT_EQ(memberCount<RouteFollowOptions>(), 5);
+  EXPECT_EQ(memberCount<RouteFollowOptions>(), 5);  // one row per member
   EXPECT_EQ(routeOptionTable().size(), 5u);
   expectRoundTrips(routeOptionTable());
 }

@@ -53,7 +53,7 @@ endif()
 
 # The workbench end to end through the real main window (panel screenshots in screenshots/).
 hominglab_add_test(gui_workbench_test
-  SOURCES qt_environment.cpp workbench_test.cpp workbench_state_test.cpp workbench_layout_test.cpp
+  SOURCES qt_environment.cpp workbench_test.cpp workbench_state_test.cpp workbench_layout_test.cpp workbench_idf_test.cpp
   DEPS hl_gui_app hl_widgets hl_dataset hl_features hl_eval hl_homing Qt6::Test nlohmann_json::nlohmann_json
   LABELS gui
   ENV QT_QPA_PLATFORM=offscreen HOMINGLAB_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots
