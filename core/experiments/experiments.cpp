@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "experiments/bearing_only/bearing_only_fields_experiment.h"
+#include "experiments/holistic/holistic_sweep_experiment.h"
 #include "experiments/omni_structure/omni_structure_experiment.h"
 #include "experiments/playback/rhsv_experiments.h"
 #include "util/csv.h"
@@ -12,7 +13,8 @@ namespace hl {
 
 const std::vector<Experiment>& experiments() {
   static const std::vector<Experiment> kAll = {bearingOnlyFieldsExperiment(), rhsvTiltExperiment(),
-                                               rhsvClutterExperiment(), omniStructureExperiment()};
+                                               rhsvClutterExperiment(), omniStructureExperiment(),
+                                               holisticSweepExperiment()};
   return kAll;
 }
 

@@ -1,7 +1,7 @@
 # core/experiments: the registry, unit-based runs (resume, shards, merge), the landmark
 # simulation of the bearing-only paper.
 hominglab_add_test(experiments_test
-  SOURCES registry_test.cpp experiment_units_test.cpp bearing_only_simulation_test.cpp
+  SOURCES registry_test.cpp experiment_units_test.cpp bearing_only_simulation_test.cpp holistic_sweep_test.cpp
   DEPS hl_experiments nlohmann_json::nlohmann_json
   LABELS experiments)
 

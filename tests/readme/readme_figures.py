@@ -622,6 +622,32 @@ for key, world, waypoints, start in [("field", "field", "-3,-3;2,-3;2,1", "-3,-2
                                if j["stop_reason"] == "end-reached" else [None, None, None])(r.json("run/run.json"))),
         labels=["steps", "mean_m", "max_m"])
 
+# -- holistic-sweep: whole-image against correspondence methods over light (and width) ---------
+run("sweep.288", "slow", "experiment", "holistic-sweep", "--widths", "288", "--threads", "{threads}", "--out", "out",
+    "-q")
+run("sweep.72", "fast", "experiment", "holistic-sweep", "--widths", "72", "--lights", "none", "--threads",
+    "{threads}", "--out", "out", "-q")
+
+
+def sweep_row(r, method, light):
+    row = next(x for x in r.csv("out/holistic-sweep.csv") if x["method"] == method and x["light"] == light)
+    return [row["aae_deg"] or None, row["return_ratio"]]
+
+
+for method in ("argyros", "alv", "did", "mfdid", "warping", "minwarping"):
+    fig("experiment.holistic-sweep." + method, "| `%s` | {} ({}) | {} ({}) | {} ({}) | {} ({}) | {} ({}) |" % method,
+        "sweep.288",
+        from_result(lambda r, m=method: sum((sweep_row(r, m, l) for l in ("none", "dim", "bright", "gamma", "side")),
+                                            [])),
+        labels=[x for l in ("none", "dim", "bright", "gamma", "side") for x in (l + "_aae", l + "_rr")])
+fig("experiment.holistic-sweep.72",
+    "and `argyros` and `alv` fail at every cell, while the whole-image methods still work (warping {} degrees, "
+    "MinWarping {} in the unchanged light)", "sweep.72",
+    from_result(lambda r: [sweep_row(r, "warping", "none")[0], sweep_row(r, "minwarping", "none")[0]]
+                if all(x["aae_deg"] == "" for x in r.csv("out/holistic-sweep.csv") if x["method"] in ("argyros", "alv"))
+                else [None, None]),
+    labels=["warping", "minwarping"], why="README rounding; only when argyros and alv have no direction anywhere")
+
 # -- Data formats: import_test's measured SGBM depth and unwrapping ----------------------------
 gtest("import.sgbm", "fast", "import_test", "ImportStereo.SgbmDepthMatchesSimulatorTruth")
 fig("formats.sgbm",
