@@ -10,8 +10,12 @@
 #include "cancellable.h"
 #include "eval/playback_output.h"
 #include "eval/playback_request.h"
+#include "eval/route_output.h"
+#include "eval/route_recall.h"
+#include "eval/route_world.h"
 #include "hominglab/version.h"
 #include "options.h"
+#include "pipeline/pair_matching.h"
 #include "playback/playback.h"
 
 namespace hl::py {
@@ -101,6 +105,61 @@ void bindPlayback(pyb::module_& m) {
       "dataset: home is a snapshot id, start an id or a pose. Returns the CLI's playback --json summary as a dict, "
       "with 'trajectory' (steps x 4: x_m, y_m, heading_deg, distance_m). Options as in home_vector, plus "
       "playback.*, motion.* and world.*.");
+
+  m.def(
+      "route",
+      [](const pyb::object& dataset, const std::string& route_set, const std::string& queries, bool rotate_queries,
+         unsigned long long seed, const std::string& view, const pyb::object& world, const pyb::object& waypoints,
+         const pyb::object& start, const std::string& view_size, unsigned long long world_seed,
+         const pyb::object& options, const pyb::kwargs& kwargs) {
+        RouteWorldRequest r;
+        r.world_options.render.supersample = 1;
+        HomingOptions homing;
+        readRouteOptions(options, kwargs, r, homing);
+        const auto json = pyb::module_::import("json").attr("loads");
+        if (!dataset.is_none()) {
+          if (!world.is_none()) throw std::invalid_argument("give a world or a dataset, not both");
+          const Dataset& ds = dataset.cast<const Dataset&>();
+          std::string set = route_set;
+          for (const std::string& s : ds.sets())
+            if (set.empty() && s != kSetHome && s != kSetCurrent && !s.empty()) set = s;
+          if (set.empty()) throw std::invalid_argument("dataset " + ds.name + " has no route set; pass route_set=");
+          const RouteRecallOptions ro{.rotate = rotate_queries, .seed = seed};
+          const std::string text = cancellable([&](const JobContext&) {
+            return routeRecallJson(routeRecall(ds, set, queries, viewIndex(ds, view), r.ridf, ro));
+          });
+          return pyb::object(json(text));
+        }
+        if (world.is_none()) throw std::invalid_argument("give a route dataset, or a world with waypoints");
+        r.world = world.cast<std::string>();
+        r.world_seed = world_seed;
+        r.view_size = view_size;
+        for (const auto& w : waypoints) {
+          const auto v = w.cast<std::vector<double>>();
+          if (v.size() != 2) throw std::invalid_argument("waypoints: each is (x, y) in metres");
+          r.waypoints.emplace_back(v[0], v[1]);
+        }
+        if (!start.is_none()) r.start = poseOf(start, "start");
+        const auto [text, path] = cancellable([&](const JobContext& ctx) {
+          const RouteWorldResult res = runRouteInWorld(r, ctx);
+          std::vector<double> t;
+          for (const RouteStep& s : res.run.steps)
+            t.insert(t.end(), {s.pose.x, s.pose.y, s.pose.heading * 180.0 / M_PI, s.route.distance});
+          const std::string opts = routeWorldRequestJson(r, std::string("hominglab ") + kVersion + " (Python)");
+          return std::pair{routeRunJson(res.run, opts), t};
+        });
+        pyb::dict out = json(text);
+        out["trajectory"] = table(path, 4);  // per step: x_m, y_m, heading_deg, distance from the route (m)
+        return pyb::object(out);
+      },
+      pyb::arg("dataset") = pyb::none(), pyb::arg("route_set") = "", pyb::arg("queries") = "",
+      pyb::arg("rotate_queries") = false, pyb::arg("seed") = 1, pyb::arg("view") = "", pyb::arg("world") = pyb::none(),
+      pyb::arg("waypoints") = pyb::list(), pyb::arg("start") = pyb::none(), pyb::arg("view_size") = "",
+      pyb::arg("world_seed") = 1, pyb::arg("options") = pyb::none(),
+      "Route following by perfect memory, as hominglab-cli route. On a route dataset: every query (or every route "
+      "snapshot, leaving itself out) against the route; returns route --json as a dict. In a world with waypoints "
+      "[(x, y), ...]: the closed loop; returns run.json as a dict with 'trajectory' (steps x 4: x_m, y_m, "
+      "heading_deg, distance from the route m). Options route.*, world.* and ridf.*.");
 }
 
 }  // namespace hl::py

@@ -123,6 +123,16 @@ void readPlaybackOptions(const pyb::object& options, const pyb::kwargs& kwargs, 
     throw std::invalid_argument("feature options: " + e);
 }
 
+void readRouteOptions(const pyb::object& options, const pyb::kwargs& kwargs, RouteWorldRequest& r,
+                      HomingOptions& homing) {
+  Tables t;
+  t.add(routeOptionTable(), r.route);
+  t.add(worldEnvironmentOptionTable(), r.world_options);
+  t.add(presetFields(), homing);
+  t.read(options, kwargs);
+  r.ridf = homing.ridf;
+}
+
 LoadOptions readLoadOptions(const std::string& format, const pyb::kwargs& kwargs) {
   LoadOptions o;
   setOptionText(loadOptionTable(), o, "load.format", format, "format");

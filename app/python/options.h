@@ -9,6 +9,7 @@
 
 #include "dataset/import_options.h"
 #include "eval/playback_request.h"
+#include "eval/route_world.h"
 #include "homing/homing_options.h"
 #include "pipeline/pair_matching.h"
 
@@ -26,6 +27,10 @@ PyOptions readOptions(const pybind11::object& options, const pybind11::kwargs& k
 // The same for a playback: playback.*, motion.*, world.*, the feature and homing options.
 void readPlaybackOptions(const pybind11::object& options, const pybind11::kwargs& kwargs, const std::string& preset,
                          PlaybackRequest& r);
+
+// The same for route following: route.*, world.* and the homing options (ridf.* compares).
+void readRouteOptions(const pybind11::object& options, const pybind11::kwargs& kwargs, RouteWorldRequest& r,
+                      HomingOptions& homing);
 
 // Load options by their keys without the section ("spacing", "intrinsics", ...).
 LoadOptions readLoadOptions(const std::string& format, const pybind11::kwargs& kwargs);

@@ -113,8 +113,8 @@ def test_home_vector_equals_the_clis(lab):
 
 def test_whole_image_methods_equal_the_clis():
     room = hl.load_dataset(ROOM, compass_from_truth=True)
-    j = json.loads(cli("home", ROOM, "--home", "g_4_8", "--current", "g_1_2", "--method", "ridf,mfdid,minwarping",
-                       "--compass-from-truth", "--no-cache", "--json"))
+    j = json.loads(cli("home", ROOM, "--home", "g_4_8", "--current", "g_1_2", "--method",
+                       "ridf,did,mfdid,minwarping", "--compass-from-truth", "--no-cache", "--json"))
     for row in j["methods"]:
         v = hl.home_vector(room, "g_4_8", "g_1_2", method=row["method"])
         assert v.status == row["status"] == "ok"
@@ -124,8 +124,34 @@ def test_whole_image_methods_equal_the_clis():
         else:
             assert v.direction_deg == pytest.approx(row["direction_deg"], abs=1e-9)
             assert v.errors["direction_deg"] == pytest.approx(row["error"]["direction_deg"], abs=1e-9)
-    # mfdid aligned by the compass taken from ground truth: the heading change is the true one.
+    # did and mfdid aligned by the compass taken from ground truth: the heading change is the true one.
     assert j["methods"][1]["error"]["heading_change_deg"] == pytest.approx(0.0, abs=1e-9)
+    assert j["methods"][2]["error"]["heading_change_deg"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_route_following_is_the_clis(tmp_path):
+    # Closed loop in a world: the same run as `route --world`.
+    args = dict(world="field", waypoints=[(-2, -2), (1, -2)], start=(-2, -1.85, -30), view_size="180x40")
+    r = hl.route(**args, world__threads=2)
+    out = tmp_path / "run"
+    cli("route", "--world", "field", "--waypoints", "-2,-2;1,-2", "--start", "-2,-1.85,-30", "--view-size", "180x40",
+        "--threads", "2", "--out", str(out))
+    with open(out / "run.json") as f:
+        want = json.load(f)
+    assert r["stop_reason"] == want["stop_reason"] == "end-reached"
+    assert r["steps"] == want["steps"] == len(r["trajectory"])
+    assert r["mean_route_distance_m"] == pytest.approx(want["mean_route_distance_m"], abs=1e-12)
+    assert r["trajectory"].shape[1] == 4
+    # A simulated route dataset: each snapshot against the others, as `route DATASET`.
+    ds_dir = tmp_path / "route-ds"
+    cli("simulate", "--world", "field", "--views", "pano", "--pano-size", "180x40", "--route", "-2,-2,0",
+        "--route", "1,-2,0", "--out", str(ds_dir), "--quiet")
+    recall = hl.route(dataset=hl.load_dataset(str(ds_dir)), rotate_queries=True, seed=4)
+    want = json.loads(cli("route", str(ds_dir), "--rotate-queries", "--seed", "4", "--json"))
+    assert recall == want
+    assert recall["queries"] == "leave-one-out" and len(recall["results"]) >= 2
+    with pytest.raises(ValueError, match="route"):
+        hl.route(world="field", waypoints=[(0, 0)])
 
 
 def test_field_rows_are_the_clis(lab, tmp_path):
