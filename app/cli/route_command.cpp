@@ -95,7 +95,8 @@ int runRoute(const std::vector<std::string>& args, Io io) {
   world_opt->excludes(pos);
   app.add_option("--waypoints", waypoints,
                  "world: the route, x,y;x,y;... in metres (a snapshot every --snapshot-spacing)");
-  app.add_option("--start", start_text, "world: start pose x,y[,heading_deg] (default: the route's first pose)");
+  app.add_option("--start", start_text,
+                 "world: start pose x,y[,heading_deg] (heading 0 if not given; default: the route's first pose)");
   app.add_option("--world-seed", wr.world_seed, "world: seed of the world's textures")->capture_default_str();
   app.add_option("--view-size", view_size, "world: rendered panorama WxH (default 360x75)");
   app.add_option("--out,-o", out, "output folder: world runs (required) and dataset results (recall.csv, recall.json)");
@@ -119,7 +120,7 @@ int runRoute(const std::vector<std::string>& args, Io io) {
       const Dataset ds = load.load(dataset, io);
       if (!out.empty()) refuseOutputInside("--out", out, ds.root);
       const std::string set = route_set.empty() ? firstRoute(ds) : route_set;
-      const RouteRecall r = routeRecall(ds, set, queries, viewIndex(ds, view), wr.ridf, recall);
+      const RouteRecall r = routeRecall(ds, set, queries, viewIndex(ds, view), wr.ridf, recall, ctx);
       ctx.throwIfCancelled();
       if (!out.empty()) {
         ExperimentOutput files;

@@ -4,6 +4,7 @@
 
 #include "eval/playback_output.h"
 #include "eval/playback_read.h"
+#include "homing/preset_fields.h"
 #include "homing/registry.h"
 #include "saved_run.h"
 
@@ -14,6 +15,13 @@ namespace {
 const QString kPairSlot = QStringLiteral("match"), kMethodsSlot = QStringLiteral("methods"),
               kFieldSlot = QStringLiteral("field"), kPlaybackSlot = QStringLiteral("playback"),
               kIdfSlot = QStringLiteral("idf");
+
+// Whether a method shown needs the grid neighbours (did).
+bool needsTestViews(const std::vector<std::string>& methods) {
+  for (const auto& m : methods)
+    if (methodInfo(m).test_views) return true;
+  return false;
+}
 
 std::shared_ptr<FeatureCache> openCache(const QString& path) {
   if (path.isEmpty()) return nullptr;
@@ -35,6 +43,7 @@ void Workbench::setDataset(std::shared_ptr<const Dataset> dataset) {
   jobs_.cancelAll();
   dataset_ = std::move(dataset);
   home_ = current_ = cursor_ = -1;
+  idf_key_.clear();
   pair_.reset();
   results_.clear();
   field_.clear();
@@ -53,11 +62,18 @@ void Workbench::setHome(int snapshot) {
 
 void Workbench::startIdfMapJob() {
   if (!dataset_ || home_ < 0) return;
+  const PlaybackOptions o = options_();
+  // The map depends on the home, the view and the ridf section only: recomputed when one changes.
+  std::string key = std::to_string(home_) + " " + o.features.view;
+  for (const auto& [spec, value] : optionValues(presetFields(), o.homing, true))
+    if (spec->section == "ridf") key += " " + formatOptionValue(*spec, value);
+  if (key == idf_key_) return;
+  idf_key_ = key;
+  jobs_.cancel(kIdfSlot);  // an older home's map must not arrive after this
   if (!dataset_->grid) {
     emit idfMapUnavailable(tr("The image difference map needs a grid database."));
     return;
   }
-  const PlaybackOptions o = options_();
   const int v = dataset_->viewIndex(o.features.view.empty() ? dataset_->views.front().name : o.features.view);
   if (v < 0 || dataset_->views[static_cast<size_t>(v)].kind != ViewKind::Panorama) {
     emit idfMapUnavailable(tr("The image difference map needs a panorama view."));
@@ -81,8 +97,12 @@ void Workbench::setCurrent(int snapshot) {
 }
 
 void Workbench::setMethods(std::vector<std::string> methods) {
+  const bool had = needsTestViews(this->methods());
   methods_ = std::move(methods);
-  recomputeVectors();
+  if (!had && needsTestViews(this->methods()) && cursor_ < 0)
+    startPairJob();  // the pair was matched without did's grid neighbours
+  else
+    recomputeVectors();
 }
 
 std::vector<std::string> Workbench::methods() const {
@@ -102,6 +122,7 @@ std::vector<std::string> Workbench::methods() const {
 }
 
 void Workbench::recomputeMatches() {
+  startIdfMapJob();  // the view may have changed
   if (cursor_ >= 0 && playback_ && playback_->environment) {
     setCursor(cursor_);
   } else {
@@ -140,6 +161,7 @@ void Workbench::pairDone(PairJob job) {
 }
 
 void Workbench::recomputeVectors() {
+  startIdfMapJob();  // the ridf section may have changed
   if (!pair_) return;
   const PlaybackOptions o = options_();
   auto input = pair_->input;

@@ -92,6 +92,7 @@ class Workbench : public QObject {
   std::vector<MethodResult> results_;
   std::vector<FieldRow> field_;
   std::optional<PlaybackJob> playback_;
+  std::string idf_key_;  // what the image difference map shown (or computing) was made from
 };
 
 }  // namespace hl::gui

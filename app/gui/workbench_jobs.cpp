@@ -22,7 +22,7 @@ const Snapshot& snapshotAt(const Dataset& ds, int index, const char* role) {
 }  // namespace
 
 PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int current, const FeatureOptions& options,
-                     FeatureCache* cache, const JobContext& ctx) {
+                     FeatureCache* cache, const JobContext& ctx, bool test_views) {
   if (!ds) throw std::invalid_argument("no dataset open");
   const Snapshot& h = snapshotAt(*ds, home, "home");
   const Snapshot& c = snapshotAt(*ds, current, "current");
@@ -32,8 +32,7 @@ PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int cur
   job.current = current;
   job.home_snapshot = h;
   job.current_snapshot = c;
-  // With the grid neighbours, so that did can run on any pair the user picks (a few more images).
-  PairComparison matched = matchPair(*ds, h, c, options, cache, /*test_views=*/true);
+  PairComparison matched = matchPair(*ds, h, c, options, cache, test_views);
   ctx.throwIfCancelled();
   job.input = std::make_shared<HomingInput>(std::move(matched.input));
   job.pair = std::make_shared<PairMatches>(std::move(matched.pair));
@@ -153,6 +152,10 @@ PairJob playbackStepJob(const PlaybackJob& playback, int step, const FeatureOpti
   input->sonar = s.sonar ? s.sonar : seen.sonar;
   input->sonar_config = playback.sonar;
   input->step = step;
+  if (playback.home->view.spec.kind == ViewKind::Panorama && seen.view.spec.kind == ViewKind::Panorama) {
+    input->home_panorama = playback.home->view;  // the whole-image methods and the RIDF panel
+    input->current_panorama = seen.view;
+  }
   PairJob job;
   job.pair = std::move(pair);
   job.input = std::move(input);

@@ -49,9 +49,10 @@ void addRidfCurve(PairJob& job, const RidfOptions& options);
 IdfMap idfMapJob(const std::shared_ptr<const Dataset>& ds, int home, const std::string& view,
                  const RidfOptions& options, const JobContext& ctx);
 
-// Loads the chosen view of both snapshots, extracts (through the cache, may be null) and matches.
+// Loads the chosen view of both snapshots, extracts (through the cache, may be null) and matches;
+// with `test_views`, also the current cell's grid neighbours (for did).
 PairJob matchPairJob(const std::shared_ptr<const Dataset>& ds, int home, int current, const FeatureOptions& options,
-                     FeatureCache* cache, const JobContext& ctx);
+                     FeatureCache* cache, const JobContext& ctx, bool test_views = false);
 
 // Every method named on one input (core runMethods).
 // Checks for cancellation between methods.

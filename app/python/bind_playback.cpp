@@ -125,8 +125,8 @@ void bindPlayback(pyb::module_& m) {
             if (set.empty() && s != kSetHome && s != kSetCurrent && !s.empty()) set = s;
           if (set.empty()) throw std::invalid_argument("dataset " + ds.name + " has no route set; pass route_set=");
           const RouteRecallOptions ro{.rotate = rotate_queries, .seed = seed};
-          const std::string text = cancellable([&](const JobContext&) {
-            return routeRecallJson(routeRecall(ds, set, queries, viewIndex(ds, view), r.ridf, ro));
+          const std::string text = cancellable([&](const JobContext& ctx) {
+            return routeRecallJson(routeRecall(ds, set, queries, viewIndex(ds, view), r.ridf, ro, ctx));
           });
           return pyb::object(json(text));
         }

@@ -108,17 +108,6 @@ cv::Mat rollColumns(const cv::Mat& m, int k) {
   return out;
 }
 
-// The view after the robot turned by `turn` (rad, CCW): a world bearing seen at b is then seen at
-// b - turn, so a clockwise panorama's columns move right by turn / step, a counter-clockwise one's left.
-void turnPanorama(View& v, double turn) {
-  if (v.spec.kind != ViewKind::Panorama || v.image.empty()) return;
-  const int w = v.image.cols;
-  const int k = static_cast<int>(std::lround(turn * w / kTwoPi));
-  const int shift = v.spec.panorama.clockwise ? k : -k;
-  v.image = rollColumns(v.image, shift);
-  if (!v.depth.empty()) v.depth = rollColumns(v.depth, shift);
-}
-
 // --rotate-views: a whole number of columns of the first view, drawn per snapshot.
 void turnViews(Dataset& ds, unsigned long long seed) {
   for (const ViewSpec& v : ds.views)
@@ -217,6 +206,17 @@ Dataset loadDataset(const fs::path& path, const LoadOptions& opt, const JobConte
                          "no snapshot has ground truth to take the sensor from");
   }
   return ds;
+}
+
+// The view after the robot turned by `turn` (rad, CCW): a world bearing seen at b is then seen at
+// b - turn, so a clockwise panorama's columns move right by turn / step, a counter-clockwise one's left.
+void turnPanorama(View& v, double turn) {
+  if (v.spec.kind != ViewKind::Panorama || v.image.empty()) return;
+  const int w = v.image.cols;
+  const int k = static_cast<int>(std::lround(turn * w / kTwoPi));
+  const int shift = v.spec.panorama.clockwise ? k : -k;
+  v.image = rollColumns(v.image, shift);
+  if (!v.depth.empty()) v.depth = rollColumns(v.depth, shift);
 }
 
 std::vector<View> loadViews(const Dataset& ds, const Snapshot& s) {

@@ -36,6 +36,10 @@ std::string detectFormat(const std::filesystem::path& path);
 // naming the file when an image is corrupt, of the wrong size or type, or its depth is invalid.
 std::vector<View> loadViews(const Dataset& ds, const Snapshot& snap);
 
+// A panorama as it looks after the robot turned by `turn` (rad, CCW), rounded to whole columns
+// (--rotate-views; image and depth). Other view kinds are left as they are.
+void turnPanorama(View& view, double turn);
+
 struct ValidationReport {
   std::vector<std::string> errors;  // each names file, line or field
   int images_checked = 0;

@@ -54,11 +54,11 @@ struct FieldRow {
   Eigen::Vector2d position{0, 0};  // m, current's true position
   std::string method;
   HomingStatus status = HomingStatus::Ok;
-  int kept = 0;                     // matches the matcher kept for the pair
-  int used = 0;                     // correspondences the method used
-  std::optional<double> direction;  // rad, world frame; none when the method failed
-  double truth = 0.0;               // rad, true world-frame direction to home
-  std::optional<double> error;      // rad, |wrap(direction - truth)|: beta, the home-direction error
+  int kept = 0;                          // matches the matcher kept for the pair
+  int used = 0;                          // correspondences the method used
+  std::optional<double> direction;       // rad, world frame; none when the method failed
+  double truth = 0.0;                    // rad, true world-frame direction to home
+  std::optional<double> error;           // rad, |wrap(direction - truth)|: beta, the home-direction error
   std::optional<double> heading_change;  // rad, the method's compass estimate wrap(theta_home - theta_current)
   std::optional<double> compass_error;   // rad, |wrap(heading_change - true)|: psi, the compass error
   double method_seconds = 0.0;

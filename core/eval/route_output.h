@@ -20,7 +20,8 @@ namespace hl {
 std::string routeStepsCsv(const RouteRun& run);
 // `options`: a JSON object text embedded verbatim, "" for none; anything else throws std::invalid_argument.
 std::string routeRunJson(const RouteRun& run, const std::string& options);
-// "end-reached, mean 0.05 m from the route (max 0.12 m), 43 steps": the CLI's summary line.
+// "end-reached, 0.46 m from the route's end, mean 0.05 m from the route (max 0.12 m), 43 steps":
+// the CLI's summary line.
 std::string routeOutcomeText(const RouteRun& run);
 void writeRouteRun(const std::filesystem::path& dir, const RouteRun& run, const Environment& env,
                    const std::string& options);

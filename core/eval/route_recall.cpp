@@ -45,7 +45,7 @@ std::string recallDeg(double rad) { return formatFixed(rad2deg(rad), 3); }
 }  // namespace
 
 RouteRecall routeRecall(const Dataset& ds, const std::string& route, const std::string& queries, int view,
-                        const RidfOptions& ridf, const RouteRecallOptions& options) {
+                        const RidfOptions& ridf, const RouteRecallOptions& options, const JobContext& ctx) {
   if (std::string e = ridf.check(); !e.empty()) throw std::invalid_argument("ridf: " + e);
   if (view < 0 || view >= static_cast<int>(ds.views.size())) throw std::invalid_argument("route recall: no such view");
   const std::vector<const Snapshot*> memory_set = setOf(ds, route);
@@ -55,13 +55,18 @@ RouteRecall routeRecall(const Dataset& ds, const std::string& route, const std::
   const std::vector<const Snapshot*> query_set = leave_one_out ? memory_set : setOf(ds, queries);
 
   std::vector<HolisticImage> images;
-  for (const Snapshot* s : memory_set) images.push_back(prepared(ds, *s, view, ridf.prep));
+  for (const Snapshot* s : memory_set) {
+    ctx.throwIfCancelled();
+    images.push_back(prepared(ds, *s, view, ridf.prep));
+  }
   RouteRecall r;
   r.route = route;
   r.queries = queries;
   r.snapshots = static_cast<int>(memory_set.size());
   Rng rng(hashCombine(options.seed, 0x726f757465ULL));  // "route"
   for (size_t q = 0; q < query_set.size(); ++q) {
+    ctx.throwIfCancelled();
+    ctx.report(static_cast<double>(q) / static_cast<double>(query_set.size()), "route queries");
     const Snapshot& s = *query_set[q];
     HolisticImage query = leave_one_out ? images[q] : prepared(ds, s, view, ridf.prep);
     RouteQuery out;

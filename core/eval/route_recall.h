@@ -19,6 +19,7 @@
 
 #include "dataset/dataset.h"
 #include "homing/holistic_methods.h"
+#include "jobs/progress.h"
 
 namespace hl {
 
@@ -48,9 +49,10 @@ struct RouteRecall {
 };
 
 // Throws DatasetError for an unknown set, a route of fewer than two snapshots (leave one out)
-// or one, snapshots without ground truth, or views that are not panoramas.
+// or one, snapshots without ground truth, or views that are not panoramas; hl::Cancelled
+// between queries.
 RouteRecall routeRecall(const Dataset& ds, const std::string& route, const std::string& queries, int view,
-                        const RidfOptions& ridf, const RouteRecallOptions& options);
+                        const RidfOptions& ridf, const RouteRecallOptions& options, const JobContext& ctx = {});
 
 // The results as CSV (one row per query, degrees and metres) and as JSON (the summary and the rows).
 std::string routeRecallCsv(const RouteRecall& r);

@@ -10,8 +10,8 @@
 #include "dataset/view.h"
 #include "features/feature_cache.h"
 #include "features/feature_set.h"
-#include "pipeline/pair_matching.h"
 #include "homing/correspondence.h"
+#include "pipeline/pair_matching.h"
 
 namespace hl {
 

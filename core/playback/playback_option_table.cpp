@@ -126,18 +126,21 @@ const OptionTable<RouteFollowOptions>& routeOptionTable() {
     b.metres("spacing_m", HL_OPTION(o.spacing),
              {.help = "distance between the route's snapshots along the waypoints",
               .source = kOurs,
-              .flag = "--snapshot-spacing"});
+              .flag = "--snapshot-spacing"},
+             1e-3);
     b.metres("step_length_m", HL_OPTION(o.step_length),
-             {.help = "drive per step", .source = kOurs, .flag = "--step-length"});
+             {.help = "drive per step", .source = kOurs, .flag = "--step-length"}, 1e-3);
     b.integer("max_steps", HL_OPTION(o.max_steps),
               {.help = "steps (views) at most", .source = kOurs, .flag = "--max-steps"}, 1, 100000);
     b.metres(
         "end_radius_m", HL_OPTION(o.end_radius),
-        {.help = "the end is reached within this of the route's last pose", .source = kOurs, .flag = "--end-radius"});
+        {.help = "the end is reached within this of the route's last pose", .source = kOurs, .flag = "--end-radius"},
+        1e-3);
     b.metres("lost_distance_m", HL_OPTION(o.lost_distance),
              {.help = "the run ends when the robot is farther than this from the route",
               .source = kOurs,
-              .flag = "--lost-distance"});
+              .flag = "--lost-distance"},
+             1e-3);
     return t;
   }();
   return table;

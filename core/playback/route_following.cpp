@@ -33,12 +33,19 @@ std::vector<Pose> routePoses(const std::vector<Eigen::Vector2d>& waypoints, doub
   if (waypoints.size() < 2) throw std::invalid_argument("a route needs at least two waypoints");
   if (!positiveFinite(spacing)) throw std::invalid_argument("the route's spacing must be positive");
   std::vector<double> at{0.0};  // arc length at each waypoint
-  for (size_t k = 1; k < waypoints.size(); ++k) {
+  for (size_t k = 0; k < waypoints.size(); ++k) {
+    if (!waypoints[k].allFinite())
+      throw std::invalid_argument("route waypoint " + std::to_string(k + 1) + " is not finite");
+    if (k == 0) continue;
     const double len = (waypoints[k] - waypoints[k - 1]).norm();
     if (!(len > 1e-9))
       throw std::invalid_argument("route waypoint " + std::to_string(k + 1) + " repeats the one before");
     at.push_back(at.back() + len);
   }
+  // One panorama is rendered and kept per pose: a route of more than kMaxRoutePoses is a mistake.
+  if (at.back() / spacing > static_cast<double>(kMaxRoutePoses))
+    throw std::invalid_argument("the route is " + std::to_string(at.back()) + " m long: more than " +
+                                std::to_string(kMaxRoutePoses) + " snapshots at this spacing");
   auto poseAt = [&](double s) {
     size_t k = 0;
     while (k + 2 < waypoints.size() && s >= at[k + 1]) ++k;
@@ -50,9 +57,10 @@ std::vector<Pose> routePoses(const std::vector<Eigen::Vector2d>& waypoints, doub
     out.heading = std::atan2(d.y(), d.x());
     return out;
   };
-  std::vector<Pose> out;
+  std::vector<Pose> out{poseAt(0.0)};
   const double total = at.back();
-  for (int n = 0; n * spacing < total - 0.5 * spacing; ++n) out.push_back(poseAt(n * spacing));
+  for (long n = 1; static_cast<double>(n) * spacing < total - 0.5 * spacing; ++n)
+    out.push_back(poseAt(static_cast<double>(n) * spacing));
   out.push_back(poseAt(total));  // the end itself, at most 1.5 spacings after the pose before
   return out;
 }
@@ -108,10 +116,12 @@ RouteRun runRouteFollowing(const Environment& env, const std::vector<Observation
     ctx.report(static_cast<double>(k) / options.max_steps, "route step " + std::to_string(k + 1));
     RouteStep step;
     step.step = k;
-    step.pose = here;
     step.route = routeDistance(route, xy(here));
+    const Observation obs = env.observe(here, rng);
+    if (env.fixedHeading()) robot.setHeading(obs.view_pose.heading);  // a grid: the shown cell's heading
+    step.pose = robot.truth();
     const auto t0 = std::chrono::steady_clock::now();
-    const MemoryMatch m = memory.best(preparePanorama(env.observe(here, rng).view, ridf.prep));
+    const MemoryMatch m = memory.best(preparePanorama(obs.view, ridf.prep));
     step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     step.snapshot = m.snapshot;
     step.heading_change = m.ridf.heading_change;

@@ -37,9 +37,11 @@ struct RouteFollowOptions {
   std::string check() const;   // empty if valid
 };
 
-// Poses every `spacing` metres along the polyline through `waypoints` (the last waypoint
-// included), each facing along its segment. Throws std::invalid_argument for fewer than two
-// waypoints, repeated waypoints or a spacing that is not positive.
+// Poses every `spacing` metres along the polyline through `waypoints` (the first and the last
+// waypoint included), each facing along its segment. Throws std::invalid_argument for fewer
+// than two waypoints, repeated or non-finite ones, a spacing that is not positive, or more
+// than kMaxRoutePoses poses.
+inline constexpr long kMaxRoutePoses = 20000;
 std::vector<Pose> routePoses(const std::vector<Eigen::Vector2d>& waypoints, double spacing);
 
 struct RouteDistance {

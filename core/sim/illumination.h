@@ -15,9 +15,10 @@
 
 namespace hl {
 
+// A level v in [0, 1] becomes v^gamma * gain * (1 + side cos(bearing - side_bearing)), saturating.
 struct Illumination {
   double gain = 1.0;          // every level times this
-  double gamma = 1.0;         // then v' = v^gamma on levels in [0, 1]
+  double gamma = 1.0;         // v^gamma first
   double side = 0.0;          // panoramas: times 1 + side cos(bearing - side_bearing)
   double side_bearing = 0.0;  // rad, robot frame
 };

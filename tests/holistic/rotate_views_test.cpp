@@ -5,6 +5,8 @@
 #include "dataset/load.h"
 #include "geometry/angles.h"
 #include "holistic/image_difference.h"
+
+#include <opencv2/core.hpp>
 #include "testing.h"
 #include "util/errors.h"
 
@@ -50,6 +52,32 @@ TEST(RotateViews, RefusesViewsThatAreNotPanoramas) {
   } catch (const DatasetError& e) {
     EXPECT_EQ(e.field(), "--rotate-views");
     EXPECT_NE(e.message().find("only panoramas"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RotateViews, ClockwiseAndCounterClockwisePanoramasTurnAlike) {
+  const Dataset plain = room(false);
+  View cw = loadViews(plain, plain.snapshots[7])[0];
+  // The same pixels, stored counter-clockwise: columns mirrored, the left edge the old right one.
+  View ccw = cw;
+  ccw.image = cv::Mat();  // not the shared pixels: flip into a buffer of its own
+  cv::flip(cw.image, ccw.image, 1);
+  ccw.spec.panorama.clockwise = false;
+  ccw.spec.panorama.azimuth_left = wrap(cw.spec.panorama.azimuth_left - kTwoPi);
+  for (int u : {0, 40, 287}) {
+    const auto a = cw.spec.bearing({static_cast<double>(u), 30.0});
+    const auto b = ccw.spec.bearing({static_cast<double>(287 - u), 30.0});
+    ASSERT_TRUE(a && b);
+    ASSERT_NEAR(wrap(*a - *b), 0.0, 1e-9) << u;  // the mirrored spec looks where the original does
+  }
+  for (const double turn : {deg2rad(30.0), deg2rad(-97.5)}) {
+    View t1 = cw, t2 = ccw;  // turnPanorama replaces the images, never writes into them
+    turnPanorama(t1, turn);
+    turnPanorama(t2, turn);
+    cv::Mat back;
+    cv::flip(t2.image, back, 1);
+    EXPECT_EQ(cv::norm(t1.image, back, cv::NORM_INF), 0.0) << turn;
+    EXPECT_GT(cv::norm(t1.image, cw.image, cv::NORM_INF), 0.0);  // it did turn
   }
 }
 

@@ -46,6 +46,15 @@ TEST(RoutePoses, EverySpacingAlongTheWaypointsEndIncluded) {
   EXPECT_THROW(routePoses({{0, 0}}, 0.3), std::invalid_argument);
   EXPECT_THROW(routePoses({{0, 0}, {0, 0}}, 0.3), std::invalid_argument);
   EXPECT_THROW(routePoses({{0, 0}, {1, 0}}, 0.0), std::invalid_argument);
+  // A route shorter than the spacing keeps its start and its end.
+  const std::vector<Pose> short_route = routePoses({{0, 0}, {0.05, 0}}, 0.2);
+  ASSERT_EQ(short_route.size(), 2u);
+  EXPECT_EQ(short_route[0].x, 0.0);
+  EXPECT_EQ(short_route[1].x, 0.05);
+  // Absurd routes are refused before anything is rendered.
+  EXPECT_THROW(routePoses({{0, 0}, {1e12, 0}}, 0.2), std::invalid_argument);
+  EXPECT_THROW(routePoses({{0, 0}, {std::nan(""), 0}}, 0.2), std::invalid_argument);
+  EXPECT_THROW(routePoses({{0, 0}, {INFINITY, 0}}, 0.2), std::invalid_argument);
 }
 
 TEST(RoutePoses, DistanceAndProgressAlongThePolyline) {

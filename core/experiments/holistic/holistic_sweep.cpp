@@ -168,17 +168,24 @@ std::vector<SweepRow> parseSweepRows(const std::string& text) {
       if (!v) throw std::invalid_argument("holistic-sweep row '" + line + "': field " + std::to_string(k + 1));
       return *v;
     };
+    const auto integer = [&](size_t k) {
+      const auto v = parseInteger(f[k]);
+      if (!v || *v < 0 || *v > 1000000)
+        throw std::invalid_argument("holistic-sweep row '" + line + "': field " + std::to_string(k + 1) +
+                                    " is not a count");
+      return static_cast<int>(*v);
+    };
     if (f.size() != 9) throw std::invalid_argument("holistic-sweep row '" + line + "': expected 9 fields");
     SweepRow r;
-    r.width = static_cast<int>(num(0));
+    r.width = integer(0);
     r.light = f[1];
     r.method = f[2];
-    r.cells = static_cast<int>(num(3));
-    r.failed = static_cast<int>(num(4));
+    r.cells = integer(3);
+    r.failed = integer(4);
     r.aae = deg2rad(num(5));
     r.median = deg2rad(num(6));
     r.return_ratio = num(7);
-    r.catchment_cells = static_cast<int>(num(8));
+    r.catchment_cells = integer(8);
     out.push_back(r);
   }
   return out;

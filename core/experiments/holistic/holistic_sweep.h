@@ -29,7 +29,7 @@ struct SweepRow {
   int width = 0;
   std::string light, method;
   int cells = 0, failed = 0;
-  double aae = 0.0, median = 0.0;  // deg, NaN when no cell has a direction
+  double aae = 0.0, median = 0.0;  // rad (degrees in the CSV), NaN when no cell has a direction
   double return_ratio = 0.0;
   int catchment_cells = 0;
 };

@@ -25,6 +25,11 @@ HolisticSweepOptions sweepOptions(const ExperimentArgs& a) {
 
 std::string cell(double rad) { return std::isfinite(rad) ? formatFixed(rad2deg(rad), 1) : "-"; }
 
+// Right-aligned in `width` characters (never cut).
+std::string rightAligned(const std::string& t, size_t width) {
+  return std::string(width > t.size() ? width - t.size() : 0, ' ') + t;
+}
+
 // Per method a block: AAE (return ratio) for every width (rows) and light (columns).
 std::string summary(const HolisticSweepOptions& o, const std::vector<SweepRow>& rows) {
   std::ostringstream s;
@@ -32,15 +37,15 @@ std::string summary(const HolisticSweepOptions& o, const std::vector<SweepRow>& 
     << ". cell\n";
   for (const auto& m : o.methods) {
     s << m << "\n  width";
-    for (const auto& l : o.lights) s << "  " << std::string(std::max<size_t>(0, 13 - l.size()), ' ') << l;
+    for (const auto& l : o.lights) s << "  " << rightAligned(l, 13);
     s << "\n";
     for (int w : o.widths) {
-      s << "  " << std::string(5 - std::min<size_t>(5, std::to_string(w).size()), ' ') << w;
+      s << "  " << rightAligned(std::to_string(w), 5);
       for (const auto& l : o.lights) {
         const auto it = std::find_if(rows.begin(), rows.end(),
                                      [&](const SweepRow& r) { return r.width == w && r.light == l && r.method == m; });
         std::string t = it == rows.end() ? "?" : cell(it->aae) + " (" + formatFixed(it->return_ratio, 2) + ")";
-        s << "  " << std::string(std::max<size_t>(0, 13 - t.size()), ' ') << t;
+        s << "  " << rightAligned(t, 13);
       }
       s << "\n";
     }
