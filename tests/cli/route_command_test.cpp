@@ -95,7 +95,7 @@ TEST(RouteCommand, UsageErrorsNameTheFlag) {
       {{"--world", "field", "--waypoints", "0,0", "--out", "/tmp/x"}, "at least two points"},
       {{"--world", "field", "--waypoints", "0,0;a,1", "--out", "/tmp/x"}, "--waypoints"},
       {{"--world", "field", "--waypoints", "0,0;1,0", "--queries", "q", "--out", "/tmp/x"}, "apply to a DATASET"},
-      {{"--world", "field", "--waypoints", "0,0;1,0", "--step-length", "0", "--out", "/tmp/x"}, "step_length"},
+      {{"--world", "field", "--waypoints", "0,0;1,0", "--step-length", "0", "--out", "/tmp/x"}, "--step-length"},
   };
   for (const Case& c : cases) {
     const Result r = cli(c.args);
