@@ -42,13 +42,6 @@ std::vector<Eigen::Vector2d> parseWaypoints(const std::string& text) {
   return out;
 }
 
-// The dataset's first set that is neither home nor current: BoB routes, TUM and EuRoC sequences.
-std::string firstRoute(const Dataset& ds) {
-  for (const std::string& s : ds.sets())
-    if (s != kSetHome && s != kSetCurrent && !s.empty()) return s;
-  throw CLI::ValidationError("--route", "dataset " + ds.root.string() + " has no route set; name one with --route");
-}
-
 void printRecall(const RouteRecall& r, std::ostream& o) {
   o << "route " << r.route << " (" << r.snapshots << " snapshots), queries "
     << (r.queries.empty() ? "leave-one-out" : r.queries) << "\n"
@@ -119,7 +112,10 @@ int runRoute(const std::vector<std::string>& args, Io io) {
         throw CLI::ValidationError("--waypoints, --start and --view-size apply to --world only");
       const Dataset ds = load.load(dataset, io);
       if (!out.empty()) refuseOutputInside("--out", out, ds.root);
-      const std::string set = route_set.empty() ? firstRoute(ds) : route_set;
+      const std::string set = route_set.empty() ? firstRouteSet(ds) : route_set;
+      if (set.empty())
+        throw CLI::ValidationError("--route",
+                                   "dataset " + ds.root.string() + " has no route set; name one with --route");
       const RouteRecall r = routeRecall(ds, set, queries, viewIndex(ds, view), wr.ridf, recall, ctx);
       ctx.throwIfCancelled();
       if (!out.empty()) {

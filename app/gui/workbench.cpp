@@ -16,13 +16,6 @@ const QString kPairSlot = QStringLiteral("match"), kMethodsSlot = QStringLiteral
               kFieldSlot = QStringLiteral("field"), kPlaybackSlot = QStringLiteral("playback"),
               kIdfSlot = QStringLiteral("idf");
 
-// Whether a method shown needs the grid neighbours (did).
-bool needsTestViews(const std::vector<std::string>& methods) {
-  for (const auto& m : methods)
-    if (methodInfo(m).test_views) return true;
-  return false;
-}
-
 std::shared_ptr<FeatureCache> openCache(const QString& path) {
   if (path.isEmpty()) return nullptr;
   try {

@@ -120,9 +120,7 @@ void bindPlayback(pyb::module_& m) {
         if (!dataset.is_none()) {
           if (!world.is_none()) throw std::invalid_argument("give a world or a dataset, not both");
           const Dataset& ds = dataset.cast<const Dataset&>();
-          std::string set = route_set;
-          for (const std::string& s : ds.sets())
-            if (set.empty() && s != kSetHome && s != kSetCurrent && !s.empty()) set = s;
+          const std::string set = route_set.empty() ? firstRouteSet(ds) : route_set;
           if (set.empty()) throw std::invalid_argument("dataset " + ds.name + " has no route set; pass route_set=");
           const RouteRecallOptions ro{.rotate = rotate_queries, .seed = seed};
           const std::string text = cancellable([&](const JobContext& ctx) {

@@ -104,12 +104,7 @@ std::string playbackJson(const PlaybackRun& run, const std::string& options) {
            {"track", meanMs(run, &PlaybackStep::track_seconds)},
            {"method", meanMs(run, &PlaybackStep::method_seconds)},
            {"step", meanMs(run, &PlaybackStep::seconds)}}}};
-  if (!options.empty()) {
-    Json o = Json::parse(options, nullptr, /*allow_exceptions=*/false);
-    if (o.is_discarded() || !o.is_object())
-      throw std::invalid_argument("playbackJson: options is not a JSON object text");
-    j["options"] = std::move(o);
-  }
+  embedOptions(j, options, "playbackJson");
   return j.dump(2) + "\n";
 }
 

@@ -1,5 +1,7 @@
 #include "eval/result_json.h"
 
+#include <stdexcept>
+
 #include "geometry/angles.h"
 
 namespace hl {
@@ -21,6 +23,13 @@ nlohmann::ordered_json poseJson(const Pose& p) {
 
 nlohmann::ordered_json optionalJson(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+void embedOptions(nlohmann::ordered_json& j, const std::string& options, const std::string& writer) {
+  if (options.empty()) return;
+  nlohmann::ordered_json o = nlohmann::ordered_json::parse(options, nullptr, /*allow_exceptions=*/false);
+  if (o.is_discarded() || !o.is_object()) throw std::invalid_argument(writer + ": options is not a JSON object text");
+  j["options"] = std::move(o);
 }
 
 }  // namespace hl

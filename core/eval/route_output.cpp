@@ -83,12 +83,7 @@ std::string routeRunJson(const RouteRun& run, const std::string& options) {
          {"collisions", run.collisions},
          {"outcome", routeOutcomeText(run)},
          {"route", route}};
-  if (!options.empty()) {
-    Json o = Json::parse(options, nullptr, /*allow_exceptions=*/false);
-    if (o.is_discarded() || !o.is_object())
-      throw std::invalid_argument("routeRunJson: options is not a JSON object text");
-    j["options"] = std::move(o);
-  }
+  embedOptions(j, options, "routeRunJson");
   return j.dump(2) + "\n";
 }
 

@@ -105,6 +105,12 @@ RouteRecall routeRecall(const Dataset& ds, const std::string& route, const std::
   return r;
 }
 
+std::string firstRouteSet(const Dataset& ds) {
+  for (const std::string& s : ds.sets())
+    if (s != kSetHome && s != kSetCurrent && !s.empty()) return s;
+  return {};
+}
+
 std::string routeRecallCsv(const RouteRecall& r) {
   std::ostringstream o;
   o << "query,match,rotation_deg,true_heading_deg,estimated_heading_deg,heading_error_deg,match_distance_m,"

@@ -54,6 +54,10 @@ struct RouteRecall {
 RouteRecall routeRecall(const Dataset& ds, const std::string& route, const std::string& queries, int view,
                         const RidfOptions& ridf, const RouteRecallOptions& options, const JobContext& ctx = {});
 
+// The dataset's first set that is neither home nor current (BoB routes, TUM and EuRoC
+// sequences); "" when there is none.
+std::string firstRouteSet(const Dataset& ds);
+
 // The results as CSV (one row per query, degrees and metres) and as JSON (the summary and the rows).
 std::string routeRecallCsv(const RouteRecall& r);
 std::string routeRecallJson(const RouteRecall& r);

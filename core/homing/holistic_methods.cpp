@@ -38,6 +38,15 @@ std::optional<Prepared> prepare(const HomingInput& in, const PanoramaPrep& prep,
   }
 }
 
+// MFDID's and DID's turn into the home's orientation, wrap(theta_home - theta_current): by the
+// compasses when both views have one (and use_compass), else by the RIDF, which `v`'s reason says.
+double alignmentTurn(const HomingInput& in, const Prepared& p, bool use_compass, IdfMetric ridf_metric,
+                     HomingVector* v) {
+  if (use_compass && in.home_compass && in.current_compass) return wrap(*in.home_compass - *in.current_compass);
+  v->reason = "aligned by the RIDF (no compass in both views)";
+  return ridfMinimum(rotationalIdf(p.home, p.current, ridf_metric), p.home.step()).heading_change;
+}
+
 }  // namespace
 
 std::string RidfOptions::check() const { return prep.check(); }
@@ -78,13 +87,7 @@ HomingVector MfdidMethod::run(const HomingInput& in) const {
   HomingVector v;
   const auto p = prepare(in, o_.prep, &v);
   if (!p) return v;
-  double turn = 0.0;  // wrap(theta_home - theta_current)
-  if (o_.use_compass && in.home_compass && in.current_compass) {
-    turn = wrap(*in.home_compass - *in.current_compass);
-  } else {
-    turn = ridfMinimum(rotationalIdf(p->home, p->current, o_.ridf_metric), p->home.step()).heading_change;
-    v.reason = "aligned by the RIDF (no compass in both views)";
-  }
+  const double turn = alignmentTurn(in, *p, o_.use_compass, o_.ridf_metric, &v);
   double applied = 0.0;  // the turn rounded to whole columns, as the image was turned
   const MfdidGradient g = mfdidGradient(p->home, alignToHome(p->current, turn, &applied));
   if (!(std::hypot(g.gx, g.gy) > 1e-12))
@@ -103,13 +106,7 @@ HomingVector DidMethod::run(const HomingInput& in) const {
     return failure(HomingStatus::Degenerate,
                    "needs views a short step away: grid neighbours (field, home) or test steps (playback in a world)",
                    n);
-  double turn = 0.0;  // wrap(theta_home - theta_current)
-  if (o_.use_compass && in.home_compass && in.current_compass) {
-    turn = wrap(*in.home_compass - *in.current_compass);
-  } else {
-    turn = ridfMinimum(rotationalIdf(p->home, p->current, o_.ridf_metric), p->home.step()).heading_change;
-    v.reason = "aligned by the RIDF (no compass in both views)";
-  }
+  const double turn = alignmentTurn(in, *p, o_.use_compass, o_.ridf_metric, &v);
   const double d0 = imageDifference(p->home.pixels, alignToHome(p->current, turn).pixels, o_.metric);
   std::vector<DidSample> samples;
   try {

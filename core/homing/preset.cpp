@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "homing/preset_fields.h"
-#include "util/option_yaml.h"
 #include "util/errors.h"
+#include "util/option_yaml.h"
 #include "util/yaml_util.h"
 
 namespace hl {
@@ -32,7 +32,9 @@ void applyPresetText(const std::string& text, const std::filesystem::path& file,
   if (version != 1)
     y.fail(root["version"], "version", "unsupported version " + std::to_string(version) + " (this build reads 1)");
   OptionYamlRules<HomingOptions> rules;
-  rules.skip = [](const std::string& k) { return k == "format" || k == "version" || k == "name" || k == "description"; };
+  rules.skip = [](const std::string& k) {
+    return k == "format" || k == "version" || k == "name" || k == "description";
+  };
   rules.retired = isRetiredPresetKey;
   rules.check = checkPresetSection;
   rules.unknown_section = "unknown section (expected a method name or 'gradient')";

@@ -120,6 +120,12 @@ std::string methodNamesText() {
   return s;
 }
 
+bool needsTestViews(const std::vector<std::string>& methods) {
+  for (const auto& m : methods)
+    if (methodInfo(m).test_views) return true;
+  return false;
+}
+
 const MethodInfo& methodInfo(const std::string& name) {
   for (const auto& m : methodTable())
     if (m.name == name) return m;

@@ -45,6 +45,8 @@ struct MethodInfo {
 const std::vector<MethodInfo>& methodTable();
 // The entry of `name`; throws std::invalid_argument naming every known method.
 const MethodInfo& methodInfo(const std::string& name);
+// Whether any of the methods needs views a short step away (MethodInfo::test_views: did).
+bool needsTestViews(const std::vector<std::string>& methods);
 
 // "hsv", "rhsv", "argyros", "goedeme-ransac", "goedeme-ekf", "alv", "predsearch",
 // "grad-aw", "grad-nw", "grad-kw", "rigid".

@@ -27,13 +27,6 @@ void checkMethods(const std::vector<std::string>& methods, const HomingOptions& 
     if (const std::string e = checkMethodOptions(m, homing); !e.empty()) throw std::invalid_argument(e);
 }
 
-// Whether any of the methods needs views a short step away (DID).
-bool needTestViews(const std::vector<std::string>& methods) {
-  for (const auto& m : methods)
-    if (methodInfo(m).test_views) return true;
-  return false;
-}
-
 }  // namespace
 
 PairComparison matchPair(const Dataset& ds, const Snapshot& home, const Snapshot& current,
@@ -46,7 +39,7 @@ PairComparison comparePair(const Dataset& ds, const Snapshot& home, const Snapsh
                            const FeatureOptions& features, FeatureCache* cache, const std::vector<std::string>& methods,
                            const HomingOptions& homing) {
   checkMethods(methods, homing);
-  PairComparison c = matchPair(ds, home, current, features, cache, needTestViews(methods));
+  PairComparison c = matchPair(ds, home, current, features, cache, needsTestViews(methods));
   c.results = runMethods(c.input, methods, homing, c.truth);
   return c;
 }
@@ -56,7 +49,7 @@ PairComparison comparePair(const Dataset& ds, const PreparedView& home_view, con
                            const std::vector<std::string>& methods, const HomingOptions& homing) {
   checkMethods(methods, homing);
   PairComparison c =
-      withInput(matchPrepared(home_view, current_view, features), home, current, ds, needTestViews(methods));
+      withInput(matchPrepared(home_view, current_view, features), home, current, ds, needsTestViews(methods));
   c.results = runMethods(c.input, methods, homing, c.truth);
   return c;
 }

@@ -6,6 +6,6 @@ hominglab_add_test(eval_test
 
 # Vector fields over the bundled grid samples: rows, AAE, return ratio, CSV round trip, plots.
 hominglab_add_test(eval_field_test
-  SOURCES grid_field_test.cpp field_report_test.cpp field_plot_test.cpp
+  SOURCES grid_field_test.cpp field_report_test.cpp field_plot_test.cpp idf_map_test.cpp
   DEPS hl_eval hl_features nlohmann_json::nlohmann_json
   LABELS eval)

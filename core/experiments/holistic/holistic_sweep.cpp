@@ -16,6 +16,7 @@
 #include "sim/views.h"
 #include "sim/world.h"
 #include "util/csv.h"
+#include "util/errors.h"
 #include "util/number_format.h"
 #include "util/statistics.h"
 
@@ -153,42 +154,32 @@ std::string sweepRowsCsv(const std::vector<SweepRow>& rows, bool header) {
 }
 
 std::vector<SweepRow> parseSweepRows(const std::string& text) {
-  std::vector<SweepRow> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (line.back() == ',') f.emplace_back();
-    const auto num = [&](size_t k) {
-      if (f[k].empty()) return static_cast<double>(NAN);
-      const auto v = parseNumber(f[k]);
-      if (!v) throw std::invalid_argument("holistic-sweep row '" + line + "': field " + std::to_string(k + 1));
+  try {
+    const CsvTable t = parseCsv(sweepRowsCsv({}, true) + text, "holistic-sweep rows");
+    const auto count = [&](const CsvRow& row, int col, const char* name) {
+      const auto v = csvOptionalInt(t, row, col, name);
+      if (!v || *v < 0)
+        throw std::invalid_argument("holistic-sweep rows, line " + std::to_string(row.line) + ": " + name);
       return *v;
     };
-    const auto integer = [&](size_t k) {
-      const auto v = parseInteger(f[k]);
-      if (!v || *v < 0 || *v > 1000000)
-        throw std::invalid_argument("holistic-sweep row '" + line + "': field " + std::to_string(k + 1) +
-                                    " is not a count");
-      return static_cast<int>(*v);
-    };
-    if (f.size() != 9) throw std::invalid_argument("holistic-sweep row '" + line + "': expected 9 fields");
-    SweepRow r;
-    r.width = integer(0);
-    r.light = f[1];
-    r.method = f[2];
-    r.cells = integer(3);
-    r.failed = integer(4);
-    r.aae = deg2rad(num(5));
-    r.median = deg2rad(num(6));
-    r.return_ratio = num(7);
-    r.catchment_cells = integer(8);
-    out.push_back(r);
+    std::vector<SweepRow> out;
+    for (const CsvRow& row : t.rows) {
+      SweepRow r;
+      r.width = count(row, 0, "width");
+      r.light = csvText(row, 1);
+      r.method = csvText(row, 2);
+      r.cells = count(row, 3, "cells");
+      r.failed = count(row, 4, "failed");
+      r.aae = deg2rad(csvOptionalNumber(t, row, 5, "aae_deg").value_or(NAN));
+      r.median = deg2rad(csvOptionalNumber(t, row, 6, "median_deg").value_or(NAN));
+      r.return_ratio = csvNumber(t, row, 7, "return_ratio");
+      r.catchment_cells = count(row, 8, "catchment_cells");
+      out.push_back(r);
+    }
+    return out;
+  } catch (const DatasetError& e) {
+    throw std::invalid_argument(e.what());
   }
-  return out;
 }
 
 }  // namespace hl
